@@ -1,0 +1,353 @@
+// Tests of the mesh generators in tools/generate: every generator must give a
+// valid, consistently oriented manifold with the expected topology, no
+// zero-area face, and the same arrays for the same seed. The checks are local
+// helpers on purpose (independent of src/quality).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "generate/implicit_shapes.h"
+#include "generate/marching_cubes.h"
+#include "generate/rng.h"
+
+using ninety::FlatMesh;
+namespace gen = ninety::generate;
+
+namespace {
+
+struct TopologyReport {
+  bool indices_valid = true;
+  std::size_t repeated_vertex_faces = 0;  // faces using a vertex twice
+  std::size_t unreferenced_vertices = 0;
+  std::size_t duplicate_directed_edges = 0;  // orientation clash or > 2 faces
+  std::size_t edges = 0;
+  std::size_t boundary_edges = 0;  // undirected edges with 1 face
+  std::size_t overused_edges = 0;  // undirected edges with > 2 faces
+  std::size_t nonmanifold_vertices = 0;  // fan around the vertex not one disk/half-disk
+  std::size_t boundary_loops = 0;
+  long euler = 0;
+};
+
+uint64_t key(int32_t a, int32_t b) {
+  return (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b);
+}
+
+TopologyReport topology(const FlatMesh& m) {
+  TopologyReport r;
+  const std::size_t nv = m.num_vertices(), nf = m.num_faces();
+  std::vector<uint8_t> referenced(nv, 0);
+  for (int32_t v : m.faces) {
+    if (v < 0 || static_cast<std::size_t>(v) >= nv) {
+      r.indices_valid = false;
+      return r;
+    }
+    referenced[v] = 1;
+  }
+  for (uint8_t used : referenced) r.unreferenced_vertices += used ? 0 : 1;
+  std::vector<uint64_t> directed, undirected;
+  directed.reserve(3 * nf);
+  undirected.reserve(3 * nf);
+  for (std::size_t f = 0; f < nf; ++f) {
+    const int32_t* t = &m.faces[3 * f];
+    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) ++r.repeated_vertex_faces;
+    for (int k = 0; k < 3; ++k) {
+      const int32_t a = t[k], b = t[(k + 1) % 3];
+      directed.push_back(key(a, b));
+      undirected.push_back(key(std::min(a, b), std::max(a, b)));
+    }
+  }
+  std::sort(directed.begin(), directed.end());
+  std::sort(undirected.begin(), undirected.end());
+  for (std::size_t i = 1; i < directed.size(); ++i)
+    r.duplicate_directed_edges += directed[i] == directed[i - 1] ? 1 : 0;
+  for (std::size_t i = 0; i < undirected.size();) {
+    std::size_t j = i;
+    while (j < undirected.size() && undirected[j] == undirected[i]) ++j;
+    ++r.edges;
+    if (j - i == 1) ++r.boundary_edges;
+    if (j - i > 2) ++r.overused_edges;
+    i = j;
+  }
+  r.euler = static_cast<long>(nv) - static_cast<long>(r.edges) + static_cast<long>(nf);
+
+  // Vertex fans: corner (v, a, b) of a face is a wedge a -> b around v;
+  // wedges chain when one's b is the next one's a. A manifold vertex has one
+  // chain: a cycle (interior) or a path (boundary).
+  std::vector<uint32_t> begin(nv + 1, 0);
+  for (int32_t v : m.faces) ++begin[v + 1];
+  for (std::size_t v = 0; v < nv; ++v) begin[v + 1] += begin[v];
+  std::vector<std::pair<int32_t, int32_t>> wedge(m.faces.size());
+  std::vector<uint32_t> fill(begin.begin(), begin.end() - 1);
+  for (std::size_t f = 0; f < nf; ++f) {
+    const int32_t* t = &m.faces[3 * f];
+    for (int k = 0; k < 3; ++k) wedge[fill[t[k]]++] = {t[(k + 1) % 3], t[(k + 2) % 3]};
+  }
+  std::vector<std::size_t> boundary_out(nv, 0);
+  for (std::size_t v = 0; v < nv; ++v) {
+    auto* w0 = wedge.data() + begin[v];
+    auto* w1 = wedge.data() + begin[v + 1];
+    const std::size_t deg = static_cast<std::size_t>(w1 - w0);
+    if (deg == 0) continue;
+    std::sort(w0, w1);
+    // Start from a wedge whose `a` is no wedge's `b` (boundary), else anywhere.
+    std::size_t start = 0;
+    for (std::size_t i = 0; i < deg; ++i) {
+      bool is_b = false;
+      for (std::size_t j = 0; j < deg; ++j) is_b = is_b || w0[j].second == w0[i].first;
+      if (!is_b) {
+        start = i;
+        ++boundary_out[v];
+      }
+    }
+    std::size_t visited = 1;
+    int32_t at = w0[start].second;
+    while (visited < deg) {
+      auto it = std::lower_bound(w0, w1, std::make_pair(at, INT32_MIN));
+      if (it == w1 || it->first != at) break;
+      at = it->second;
+      ++visited;
+    }
+    if (visited != deg || boundary_out[v] > 1) ++r.nonmanifold_vertices;
+  }
+  // Boundary loops: boundary half-edges (no twin), each boundary vertex has
+  // exactly one outgoing one when the mesh is manifold.
+  std::vector<int32_t> next(nv, -1);
+  for (std::size_t f = 0; f < nf; ++f) {
+    const int32_t* t = &m.faces[3 * f];
+    for (int k = 0; k < 3; ++k) {
+      const int32_t a = t[k], b = t[(k + 1) % 3];
+      if (!std::binary_search(directed.begin(), directed.end(), key(b, a))) next[a] = b;
+    }
+  }
+  std::vector<uint8_t> seen(nv, 0);
+  for (std::size_t v = 0; v < nv; ++v) {
+    if (next[v] < 0 || seen[v]) continue;
+    ++r.boundary_loops;
+    for (int32_t u = static_cast<int32_t>(v); u >= 0 && !seen[u]; u = next[u]) seen[u] = 1;
+  }
+  return r;
+}
+
+void require_manifold(const FlatMesh& m, bool closed) {
+  const TopologyReport r = topology(m);
+  REQUIRE(m.num_faces() > 0);
+  REQUIRE(r.indices_valid);
+  CHECK(r.repeated_vertex_faces == 0);
+  CHECK(r.unreferenced_vertices == 0);
+  CHECK(r.duplicate_directed_edges == 0);
+  CHECK(r.overused_edges == 0);
+  CHECK(r.nonmanifold_vertices == 0);
+  if (closed) CHECK(r.boundary_edges == 0);
+}
+
+struct Geometry {
+  double signed_volume = 0.0;
+  double min_area = 1e300;
+  double mean_edge = 0.0;
+  double min_angle_deg = 180.0;
+  double max_angle_deg = 0.0;
+  double obtuse_fraction = 0.0;
+};
+
+Geometry geometry(const FlatMesh& m) {
+  Geometry g;
+  std::size_t obtuse = 0;
+  double edge_sum = 0.0;
+  for (std::size_t f = 0; f < m.num_faces(); ++f) {
+    double p[3][3];
+    for (int k = 0; k < 3; ++k) {
+      const int32_t v = m.faces[3 * f + k];
+      p[k][0] = m.x[v];
+      p[k][1] = m.y[v];
+      p[k][2] = m.z[v];
+    }
+    g.signed_volume += (p[0][0] * (p[1][1] * p[2][2] - p[1][2] * p[2][1]) -
+                        p[0][1] * (p[1][0] * p[2][2] - p[1][2] * p[2][0]) +
+                        p[0][2] * (p[1][0] * p[2][1] - p[1][1] * p[2][0])) / 6.0;
+    double e[3][3], len2[3];
+    for (int k = 0; k < 3; ++k) {
+      for (int c = 0; c < 3; ++c) e[k][c] = p[(k + 1) % 3][c] - p[k][c];
+      len2[k] = e[k][0] * e[k][0] + e[k][1] * e[k][1] + e[k][2] * e[k][2];
+      edge_sum += std::sqrt(len2[k]);
+    }
+    const double cx = e[0][1] * e[1][2] - e[0][2] * e[1][1];
+    const double cy = e[0][2] * e[1][0] - e[0][0] * e[1][2];
+    const double cz = e[0][0] * e[1][1] - e[0][1] * e[1][0];
+    const double cross = std::sqrt(cx * cx + cy * cy + cz * cz);
+    g.min_area = std::min(g.min_area, 0.5 * cross);
+    bool is_obtuse = false;
+    for (int k = 0; k < 3; ++k) {
+      // angle at vertex k between edges k (out) and k-1 (in, reversed)
+      const double* a = e[k];
+      const double* b = e[(k + 2) % 3];
+      const double dot = -(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+      const double ang = std::atan2(cross, dot) * 180.0 / 3.14159265358979323846;
+      g.min_angle_deg = std::min(g.min_angle_deg, ang);
+      g.max_angle_deg = std::max(g.max_angle_deg, ang);
+      is_obtuse = is_obtuse || dot < 0.0;
+    }
+    obtuse += is_obtuse ? 1 : 0;
+  }
+  g.mean_edge = edge_sum / (3.0 * static_cast<double>(std::max<std::size_t>(m.num_faces(), 1)));
+  g.obtuse_fraction = static_cast<double>(obtuse) / static_cast<double>(std::max<std::size_t>(m.num_faces(), 1));
+  return g;
+}
+
+bool identical(const FlatMesh& a, const FlatMesh& b) {
+  return a.x == b.x && a.y == b.y && a.z == b.z && a.faces == b.faces;
+}
+
+double cell_size(gen::Shape kind, int resolution) {
+  const gen::ImplicitShape s = gen::make_shape(kind, 1);
+  double longest = 0.0;
+  for (int a = 0; a < 3; ++a) longest = std::max(longest, s.hi[a] - s.lo[a]);
+  return longest / resolution;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// Marching cubes and implicit shapes
+
+TEST_CASE("generate: marching cubes sphere is a closed outward genus-0 manifold", "[generate]") {
+  const int res = 64;
+  const FlatMesh m = gen::isosurface(gen::Shape::Sphere, res, 7);
+  require_manifold(m, true);
+  const TopologyReport t = topology(m);
+  CHECK(t.euler == 2);
+  CHECK(m.num_faces() > 20000);
+  CHECK(m.num_faces() < 60000);
+  const Geometry g = geometry(m);
+  const double h = cell_size(gen::Shape::Sphere, res);
+  CHECK(g.signed_volume == Approx(4.0 / 3.0 * 3.14159265358979 ).epsilon(0.02));
+  CHECK(g.min_area > 1e-12 * h * h);
+  CHECK(g.min_angle_deg > 0.0);
+  std::printf("marching cubes sphere res %d: %zu triangles, obtuse %.1f%%, min angle %.3g deg, "
+              "max angle %.2f deg, min area %.3g cell^2\n",
+              res, m.num_faces(), 100.0 * g.obtuse_fraction, g.min_angle_deg, g.max_angle_deg,
+              g.min_area / (h * h));
+  CHECK(g.obtuse_fraction > 0.2);
+}
+
+TEST_CASE("generate: isosurface shapes are closed manifolds with the right topology", "[generate]") {
+  for (gen::Shape kind : {gen::Shape::Sphere, gen::Shape::Torus, gen::Shape::Blobs, gen::Shape::GyroidBall}) {
+    for (int res : {12, 37, 80}) {
+      INFO(gen::shape_name(kind) << " at resolution " << res);
+      const FlatMesh m = gen::isosurface(kind, res, 3);
+      require_manifold(m, true);
+      const TopologyReport t = topology(m);
+      const Geometry g = geometry(m);
+      const double h = cell_size(kind, res);
+      CHECK(g.signed_volume > 0.0);
+      CHECK(g.min_area > 1e-12 * h * h);
+      CHECK(t.euler % 2 == 0);
+      if (kind == gen::Shape::Sphere) CHECK(t.euler == 2);
+      if (kind == gen::Shape::Torus && res >= 37) CHECK(t.euler == 0);
+      if (res == 80)
+        std::printf("%-12s res %d: %zu triangles, euler %ld, obtuse %.1f%%, min angle %.3g deg\n",
+                    gen::shape_name(kind), res, m.num_faces(), t.euler, 100.0 * g.obtuse_fraction,
+                    g.min_angle_deg);
+    }
+  }
+}
+
+TEST_CASE("generate: marching cubes stays manifold on a random field full of ambiguous cells", "[generate]") {
+  // White noise on the samples: every sign pattern and every ambiguous face
+  // resolution occurs many times, including loops that need a centroid fan.
+  const int n = 28;
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    const gen::ScalarField noise = [seed, n](double x, double y, double z) {
+      const auto ix = static_cast<uint64_t>(std::lround(x * n));
+      const auto iy = static_cast<uint64_t>(std::lround(y * n));
+      const auto iz = static_cast<uint64_t>(std::lround(z * n));
+      const uint64_t hsh = gen::splitmix64(seed * 0x1000003ull + (ix * 73856093ull) ^ (iy * 19349663ull) ^ (iz * 83492791ull));
+      return static_cast<double>(hsh >> 11) * (1.0 / 9007199254740992.0) - 0.45;
+    };
+    gen::Grid grid;
+    grid.cells = {n, n, n};
+    const FlatMesh m = gen::marching_cubes(noise, grid);
+    INFO("seed " << seed);
+    require_manifold(m, true);
+    const Geometry g = geometry(m);
+    CHECK(g.signed_volume > 0.0);
+    CHECK(g.min_area > 1e-12 / (n * n));
+    CHECK(topology(m).euler % 2 == 0);
+  }
+}
+
+TEST_CASE("generate: marching cubes surface that leaves the box is open unless closed at the box", "[generate]") {
+  const gen::ScalarField ball = [](double x, double y, double z) { return std::sqrt(x * x + y * y + z * z) - 1.0; };
+  gen::Grid grid;
+  grid.lo = {0.0, -1.5, -1.5};  // cuts the sphere in half
+  grid.hi = {1.5, 1.5, 1.5};
+  grid.cells = {15, 30, 30};
+  gen::MarchingCubesOptions open;
+  open.close_at_box = false;
+  const FlatMesh half = gen::marching_cubes(ball, grid, open);
+  require_manifold(half, false);
+  const TopologyReport t = topology(half);
+  CHECK(t.boundary_loops == 1);
+  CHECK(t.euler == 1);
+  const FlatMesh closed = gen::marching_cubes(ball, grid);
+  require_manifold(closed, true);
+  CHECK(topology(closed).euler == 2);
+  CHECK(geometry(closed).signed_volume == Approx(2.0 / 3.0 * 3.14159265358979).epsilon(0.03));
+}
+
+TEST_CASE("generate: empty-space skipping does not change the mesh", "[generate]") {
+  const gen::ImplicitShape s = gen::make_shape(gen::Shape::Torus, 11);
+  const gen::Grid grid = gen::Grid::cubic(s.lo, s.hi, 50);
+  gen::MarchingCubesOptions skip, dense;
+  skip.lipschitz = s.lipschitz;
+  dense.lipschitz = 0.0;
+  const FlatMesh a = gen::marching_cubes(s.field, grid, skip);
+  const FlatMesh b = gen::marching_cubes(s.field, grid, dense);
+  CHECK(a.num_faces() == b.num_faces());
+  CHECK(a.num_vertices() == b.num_vertices());
+  // Same triangles up to vertex order: compare sorted position triples.
+  auto canon = [](const FlatMesh& m) {
+    std::vector<std::array<double, 9>> tris;
+    for (std::size_t f = 0; f < m.num_faces(); ++f) {
+      std::array<std::array<double, 3>, 3> p;
+      for (int k = 0; k < 3; ++k) {
+        const int32_t v = m.faces[3 * f + k];
+        p[k] = {m.x[v], m.y[v], m.z[v]};
+      }
+      std::rotate(p.begin(), std::min_element(p.begin(), p.end()), p.end());
+      tris.push_back({p[0][0], p[0][1], p[0][2], p[1][0], p[1][1], p[1][2], p[2][0], p[2][1], p[2][2]});
+    }
+    std::sort(tris.begin(), tris.end());
+    return tris;
+  };
+  CHECK(canon(a) == canon(b));
+}
+
+TEST_CASE("generate: isosurfaces are deterministic per seed", "[generate]") {
+  for (gen::Shape kind : {gen::Shape::Sphere, gen::Shape::Torus, gen::Shape::Blobs, gen::Shape::GyroidBall}) {
+    INFO(gen::shape_name(kind));
+    const FlatMesh a = gen::isosurface(kind, 30, 5);
+    const FlatMesh b = gen::isosurface(kind, 30, 5);
+    const FlatMesh c = gen::isosurface(kind, 30, 6);
+    CHECK(identical(a, b));
+    CHECK_FALSE(identical(a, c));
+  }
+}
+
+TEST_CASE("generate: shape_by_triangle_count lands near the target", "[generate]") {
+  for (gen::Shape kind : {gen::Shape::Sphere, gen::Shape::Torus, gen::Shape::Blobs, gen::Shape::GyroidBall}) {
+    for (std::size_t target : {5000u, 60000u}) {
+      INFO(gen::shape_name(kind) << " target " << target);
+      const FlatMesh m = gen::shape_by_triangle_count(kind, target, 2);
+      const double ratio = static_cast<double>(m.num_faces()) / static_cast<double>(target);
+      CHECK(ratio > 0.8);
+      CHECK(ratio < 1.2);
+    }
+  }
+  CHECK(gen::shape_from_name("gyroid_ball") == gen::Shape::GyroidBall);
+  CHECK_FALSE(gen::shape_from_name("cube").has_value());
+}

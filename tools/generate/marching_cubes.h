@@ -1,0 +1,67 @@
+// Marching cubes: extract the zero level set of an implicit scalar field
+// sampled on a regular grid, as a welded, consistently oriented triangle mesh.
+//
+// Convention: f < 0 is inside, f >= 0 is outside (a sample exactly 0 counts as
+// outside); triangles are counter-clockwise seen from outside (normals point
+// towards increasing f).
+//
+// The extraction is classic cube-by-cube marching cubes with one vertex per
+// sign-changing grid edge, shared by the (up to four) cells around that edge.
+// Ambiguous faces are resolved with the asymptotic decider evaluated in a
+// cell-independent way, so both cells sharing a face agree and the result is a
+// 2-manifold without cracks; each cell's contour loops are triangulated without
+// any diagonal that a neighbouring cell could also produce. The surface is
+// closed whenever it does not leave the box (and always with close_at_box).
+// Triangles are the usual scan-like mix of slivers, needles and obtuse ones.
+//
+// No zero-area faces: a vertex's position along its grid edge is clamped to
+// [edge_clamp, 1 - edge_clamp], so no vertex sits on a grid corner; three
+// vertices on three distinct edges of one cube are then never collinear and
+// every triangle has area >= about 0.4 * edge_clamp^2 * cell^2.
+//
+// Memory: O(nx * ny) scratch (two sample planes and the edge-vertex caches)
+// plus the output; the grid is streamed plane by plane. With a Lipschitz bound
+// on f, blocks of 8^3 cells that provably hold no surface are skipped without
+// sampling them, so cost scales with the surface area, not the volume.
+#pragma once
+#include <array>
+#include <cstddef>
+#include <functional>
+
+#include "mesh/flat_mesh.h"
+
+namespace ninety::generate {
+
+using ScalarField = std::function<double(double x, double y, double z)>;
+
+// A regular grid: `cells[a]` cells along axis a between lo[a] and hi[a].
+struct Grid {
+  std::array<double, 3> lo{{0, 0, 0}};
+  std::array<double, 3> hi{{1, 1, 1}};
+  std::array<int, 3> cells{{1, 1, 1}};
+
+  // Cubic cells: `resolution` cells along the longest side of [lo, hi], the
+  // other sides rounded up to whole cells (hi grows accordingly).
+  static Grid cubic(const std::array<double, 3>& lo, const std::array<double, 3>& hi,
+                    int resolution);
+};
+
+struct MarchingCubesOptions {
+  // An upper bound on |grad f| (f is L-Lipschitz). When > 0, blocks whose
+  // centre value proves a constant sign are skipped. 0: sample everything.
+  double lipschitz = 0.0;
+  // Treat samples on the outer faces of the grid as outside, so the surface is
+  // closed even where the shape touches the box.
+  bool close_at_box = true;
+  // Vertex parameter along its grid edge is kept in [edge_clamp, 1 - edge_clamp].
+  double edge_clamp = 1e-3;
+  // Expected number of triangles (0: unknown), used only to reserve memory.
+  std::size_t reserve_triangles = 0;
+};
+
+// Throws std::invalid_argument on a bad grid or std::length_error when the
+// mesh would exceed 32-bit indices.
+FlatMesh marching_cubes(const ScalarField& field, const Grid& grid,
+                        const MarchingCubesOptions& options = {});
+
+}  // namespace ninety::generate
