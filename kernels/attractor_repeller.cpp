@@ -1,0 +1,69 @@
+// Attractor ejection and repeller injection: before the ejection (injection)
+// resample, the void's ring vertices are pulled toward (pushed away from) the
+// void's centre, closing a void too wide for a sample (opening one too
+// tight). Each pull is itself a relocation that makes nothing worse, so the
+// mesh keeps the quality contract whether or not the final resample succeeds.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "kernels/operator.h"
+
+namespace ninety {
+
+namespace {
+
+bool still_bad(const CornerMesh& mesh, int32_t t, double cos_max) {
+  if (!mesh.face_alive(t)) return false;
+  return is_bad_triangle(position(mesh, mesh.V[3 * t]), position(mesh, mesh.V[3 * t + 1]),
+                         position(mesh, mesh.V[3 * t + 2]), cos_max);
+}
+
+// Moves each ring vertex toward (`toward` > 0) or away from the centre, as
+// far as a non-worsening relocation allows, aiming at `reach` of the distance.
+void move_ring(OperatorContext& ctx, const VoidRegion& region, double toward, RandomStream& rng) {
+  CornerMesh& mesh = ctx.mesh;
+  Vec3 center;
+  for (int32_t b : region.ring) center = center + position(mesh, b);
+  center = (1.0 / static_cast<double>(region.ring.size())) * center;
+  for (int32_t b : region.ring) {
+    if (mesh.is_boundary_vertex(b)) continue;
+    const Vec3 pb = position(mesh, b);
+    const double old_d = norm(pb - center);
+    const Vec3 target = pb + toward * (center - pb);
+    Preference prefer = [&](Vec3 p) {
+      const double d = norm(p - center);
+      if (toward > 0 ? d >= old_d : d <= old_d) return -std::numeric_limits<double>::infinity();
+      return -norm(p - target);
+    };
+    relocate_vertex(ctx, b, AcceptMode::NonWorsening, rng, prefer);
+  }
+}
+
+}  // namespace
+
+bool attractor_eject(OperatorContext& ctx, int32_t t, int32_t u, int32_t v, RandomStream& rng) {
+  CornerMesh& mesh = ctx.mesh;
+  if (mesh.is_boundary_vertex(u) || mesh.is_boundary_vertex(v)) return false;
+  std::vector<int32_t> faces, star_v;
+  vertex_star(mesh, u, faces);
+  vertex_star(mesh, v, star_v);
+  for (int32_t f : star_v)
+    if (std::find(faces.begin(), faces.end(), f) == faces.end()) faces.push_back(f);
+  VoidRegion region;
+  if (!build_closed_void(mesh, faces, region) || region.interior.size() != 2) return false;
+  move_ring(ctx, region, 0.5, rng);
+  if (!still_bad(mesh, t, ctx.bounds.cos_max)) return true;
+  return eject_edge(ctx, u, v, ctx.mode, rng);
+}
+
+bool repeller_inject(OperatorContext& ctx, int32_t t, const std::vector<int32_t>& faces, RandomStream& rng) {
+  CornerMesh& mesh = ctx.mesh;
+  VoidRegion region;
+  if (!build_closed_void(mesh, faces, region) || !region.interior.empty()) return false;
+  move_ring(ctx, region, -0.3, rng);
+  if (!still_bad(mesh, t, ctx.bounds.cos_max)) return true;
+  return inject_into(ctx, faces, ctx.mode, rng);
+}
+
+}  // namespace ninety

@@ -1,0 +1,99 @@
+// Dart throwing with refinement of the candidate pool (see dart_sampler.h).
+#include "kernels/dart_sampler.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ninety {
+
+namespace {
+
+double piece_measure(const SampleDomain& d, std::size_t i) {
+  const Vec3* p = &d.points[i * static_cast<std::size_t>(d.arity)];
+  if (d.arity == 2) return norm(p[1] - p[0]);
+  return 0.5 * norm(cross(p[1] - p[0], p[2] - p[0]));
+}
+
+Vec3 point_in_piece(const SampleDomain& d, std::size_t i, RandomStream& rng) {
+  const Vec3* p = &d.points[i * static_cast<std::size_t>(d.arity)];
+  if (d.arity == 2) return p[0] + rng.uniform() * (p[1] - p[0]);
+  // Uniform on the triangle: fold the unit square.
+  double u = rng.uniform(), v = rng.uniform();
+  if (u + v > 1) {
+    u = 1 - u;
+    v = 1 - v;
+  }
+  return p[0] + u * (p[1] - p[0]) + v * (p[2] - p[0]);
+}
+
+Vec3 mid(Vec3 a, Vec3 b) { return 0.5 * (a + b); }
+
+}  // namespace
+
+SampleResult throw_darts(const SampleDomain& domain, const std::vector<Vec3>& seeds, const SamplerOptions& options,
+                         RandomStream& rng, const ScoreFunction& score, const PruneFunction& prune) {
+  SampleResult best;
+  int successes = 0;
+  auto consider = [&](Vec3 p) {
+    ++best.darts;
+    double s = score(p);
+    if (!std::isfinite(s)) return;
+    ++successes;
+    if (!best.found || s > best.score) {
+      best.found = true;
+      best.point = p;
+      best.score = s;
+    }
+  };
+  for (Vec3 s : seeds) consider(s);
+
+  SampleDomain pool = domain, children;
+  pool.arity = domain.arity;
+  std::vector<double> cumulative;
+  for (int level = 0; level <= options.levels && pool.size() > 0; ++level) {
+    cumulative.resize(pool.size());
+    double total = 0;
+    for (std::size_t i = 0; i < pool.size(); ++i) cumulative[i] = (total += piece_measure(pool, i));
+    if (!(total > 0)) break;
+    for (int d = 0; d < options.darts; ++d) {
+      const double r = rng.uniform() * total;
+      std::size_t i = static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), r) - cumulative.begin());
+      i = std::min(i, pool.size() - 1);
+      consider(point_in_piece(pool, i, rng));
+    }
+    if (successes >= options.successes || level == options.levels) break;
+
+    // Refine: split every piece, drop children no point of which can be acceptable.
+    children.clear();
+    children.arity = pool.arity;
+    for (std::size_t i = 0; i < pool.size(); ++i) {
+      const Vec3* p = &pool.points[i * static_cast<std::size_t>(pool.arity)];
+      if (pool.arity == 2) {
+        Vec3 m = mid(p[0], p[1]);
+        children.points.insert(children.points.end(), {p[0], m, m, p[1]});
+        continue;
+      }
+      Vec3 m01 = mid(p[0], p[1]), m12 = mid(p[1], p[2]), m20 = mid(p[2], p[0]);
+      const Vec3 kids[4][3] = {{p[0], m01, m20}, {m01, p[1], m12}, {m20, m12, p[2]}, {m01, m12, m20}};
+      for (const auto& k : kids)
+        if (!prune || !prune(k[0], k[1], k[2])) children.points.insert(children.points.end(), {k[0], k[1], k[2]});
+    }
+    // Keep the pool bounded: take an evenly spread subset.
+    const std::size_t cap = static_cast<std::size_t>(options.max_pool);
+    if (children.size() > cap) {
+      SampleDomain kept;
+      kept.arity = children.arity;
+      const std::size_t offset = rng.next() % children.size();
+      for (std::size_t j = 0; j < cap; ++j) {
+        std::size_t i = (offset + j * children.size() / cap) % children.size();
+        const Vec3* p = &children.points[i * static_cast<std::size_t>(children.arity)];
+        kept.points.insert(kept.points.end(), p, p + children.arity);
+      }
+      children.points.swap(kept.points);
+    }
+    pool.points.swap(children.points);
+  }
+  return best;
+}
+
+}  // namespace ninety

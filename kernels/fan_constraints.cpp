@@ -1,0 +1,151 @@
+// Acceptance tests for the new vertex of a void (see fan_constraints.h).
+#include "kernels/fan_constraints.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ninety {
+
+namespace {
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+constexpr double kReject = -std::numeric_limits<double>::infinity();
+}  // namespace
+
+void AngleBounds::finalize() {
+  cos_max = std::cos((max_angle - margin) * kDegree);
+  cos_min = std::cos((min_angle + margin) * kDegree);
+  cos_fold = std::cos(fold_angle * kDegree);
+  cos_crease = std::cos(crease_angle * kDegree);
+}
+
+void triangle_angles(Vec3 a, Vec3 b, Vec3 c, double out[3]) {
+  const Vec3 p[3] = {a, b, c};
+  for (int k = 0; k < 3; ++k) {
+    Vec3 u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
+    out[k] = std::atan2(norm(cross(u, v)), dot(u, v)) / kDegree;
+  }
+}
+
+bool is_bad_triangle(Vec3 a, Vec3 b, Vec3 c, double cos_max) {
+  const Vec3 p[3] = {a, b, c};
+  for (int k = 0; k < 3; ++k) {
+    Vec3 u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
+    if (dot(u, v) < cos_max * std::sqrt(norm2(u) * norm2(v))) return true;
+  }
+  return false;
+}
+
+FanConstraints::FanConstraints(const CornerMesh& mesh, const VoidRegion& region, const AngleBounds& bounds,
+                               AcceptMode mode)
+    : bounds_(bounds), mode_(mode) {
+  m_ = region.edges();
+  const auto n = static_cast<std::size_t>(m_);
+  a_.resize(n);
+  b_.resize(n);
+  e_.resize(n);
+  inner_.resize(n);
+  outer_.resize(n);
+  elen_.resize(n);
+  has_outer_.resize(n);
+  old_crease_cos_.resize(n);
+  Vec3 sum;
+  for (int32_t i = 0; i < m_; ++i) {
+    a_[i] = position(mesh, region.ring[i]);
+    b_[i] = position(mesh, region.ring[region.ring_next(i)]);
+    e_[i] = b_[i] - a_[i];
+    elen_[i] = norm(e_[i]);
+    inner_[i] = region.inner_normal[i];
+    has_outer_[i] = region.outside[i] >= 0;
+    outer_[i] = has_outer_[i] ? face_normal(mesh, CornerMesh::face_of(region.outside[i])) : Vec3{};
+    old_crease_cos_[i] = has_outer_[i] ? dot(inner_[i], outer_[i]) : 1.0;
+    mean_normal_ = mean_normal_ + inner_[i];
+  }
+  for (int32_t v : region.ring) sum = sum + position(mesh, v);
+  center_ = (1.0 / static_cast<double>(region.ring.size())) * sum;
+  for (int32_t v : region.ring) radius_ = std::max(radius_, norm(position(mesh, v) - center_));
+  mean_normal_ = normalized(mean_normal_);
+
+  for (int32_t t : region.faces) {
+    Vec3 p[3];
+    for (int k = 0; k < 3; ++k) p[k] = position(mesh, mesh.V[3 * t + k]);
+    double ang[3];
+    triangle_angles(p[0], p[1], p[2], ang);
+    double mx = std::max({ang[0], ang[1], ang[2]});
+    old_max_angle_ = std::max(old_max_angle_, mx);
+    if (is_bad_triangle(p[0], p[1], p[2], std::cos(bounds_.max_angle * kDegree))) ++old_obtuse_;
+  }
+}
+
+double FanConstraints::score(Vec3 p) const {
+  if (mode_ != AcceptMode::Strict) return score_relaxed(p);
+  const double cmax = bounds_.cos_max, cmin = bounds_.cos_min;
+  double worst_cos = -1.0;  // the largest cosine = the smallest angle
+  for (int32_t i = 0; i < m_; ++i) {
+    const Vec3 u = a_[i] - p, w = b_[i] - p;
+    const double lu = std::sqrt(norm2(u)), lw = std::sqrt(norm2(w)), le = elen_[i];
+    if (lu == 0 || lw == 0) return kReject;
+    // Apex at p: the diametral sphere test, generalised by the cosine bound.
+    const double c_apex = dot(u, w) / (lu * lw);
+    // Base at a: between e and -u; at b: between -e and w.
+    const double c_a = -dot(e_[i], u) / (le * lu);
+    const double c_b = dot(e_[i], w) / (le * lw);
+    if (c_apex < cmax || c_a < cmax || c_b < cmax) return kReject;
+    const double c_small = std::max({c_apex, c_a, c_b});
+    if (c_small > cmin) return kReject;
+    // Orientation and smoothness.
+    const Vec3 nrm = cross(e_[i], p - a_[i]);
+    const double ln = norm(nrm);
+    if (ln == 0) return kReject;
+    if (dot(nrm, inner_[i]) < bounds_.cos_fold * ln) return kReject;
+    if (has_outer_[i] && dot(nrm, outer_[i]) < std::min(old_crease_cos_[i], bounds_.cos_crease) * ln) return kReject;
+    worst_cos = std::max(worst_cos, c_small);
+  }
+  return -worst_cos;
+}
+
+double FanConstraints::score_relaxed(Vec3 p) const {
+  const double cmin = bounds_.cos_min;
+  int32_t obtuse = 0;
+  double worst_cos = -1.0, max_angle = 0;
+  for (int32_t i = 0; i < m_; ++i) {
+    const Vec3 nrm = cross(e_[i], p - a_[i]);
+    const double ln = norm(nrm);
+    if (ln == 0) return kReject;
+    if (dot(nrm, inner_[i]) < bounds_.cos_fold * ln) return kReject;
+    if (has_outer_[i] && dot(nrm, outer_[i]) < std::min(old_crease_cos_[i], bounds_.cos_crease) * ln) return kReject;
+    const Vec3 pts[3] = {a_[i], b_[i], p};
+    double cosines[3];
+    for (int k = 0; k < 3; ++k) {
+      Vec3 u = pts[(k + 1) % 3] - pts[k], v = pts[(k + 2) % 3] - pts[k];
+      cosines[k] = dot(u, v) / std::sqrt(norm2(u) * norm2(v));
+    }
+    const double c_small = std::max({cosines[0], cosines[1], cosines[2]});
+    const double c_large = std::min({cosines[0], cosines[1], cosines[2]});
+    if (c_small > cmin) return kReject;
+    if (c_large < bounds_.cos_max) ++obtuse;
+    max_angle = std::max(max_angle, std::acos(std::clamp(c_large, -1.0, 1.0)) / kDegree);
+    worst_cos = std::max(worst_cos, c_small);
+  }
+  if (obtuse > old_obtuse_) return kReject;
+  if (mode_ == AcceptMode::Improving && obtuse >= old_obtuse_) return kReject;
+  if (obtuse > 0 && max_angle > std::max(old_max_angle_, bounds_.max_angle) - bounds_.margin) return kReject;
+  // Fewer obtuse first, then a smaller largest angle, then a larger smallest angle.
+  return -1000.0 * obtuse - (obtuse > 0 ? max_angle : 0.0) - worst_cos;
+}
+
+bool FanConstraints::excludes_triangle(Vec3 q0, Vec3 q1, Vec3 q2) const {
+  const Vec3 q[3] = {q0, q1, q2};
+  for (int32_t i = 0; i < m_; ++i) {
+    bool in_ball = true, behind_a = true, behind_b = true;
+    for (const Vec3& p : q) {
+      in_ball = in_ball && dot(a_[i] - p, b_[i] - p) < 0;
+      behind_a = behind_a && dot(p - a_[i], e_[i]) < 0;
+      behind_b = behind_b && dot(p - b_[i], e_[i]) > 0;
+    }
+    if (in_ball || behind_a || behind_b) return true;
+  }
+  return false;
+}
+
+}  // namespace ninety

@@ -1,0 +1,81 @@
+// FanConstraints: the geometric conditions on the new vertex p of a void, so
+// that every triangle (a_i, b_i, p) it creates is acceptable.
+//
+// For a bound of 90 degrees the conditions are the MeshImp primitives: p
+// outside the diametral sphere of every ring edge (apex angle) and inside the
+// slab between the planes through a_i and b_i perpendicular to the edge (base
+// angles). General bounds are decided by exact cosine tests in double
+// precision; a small margin keeps written files inside the bounds. Orientation
+// and smoothness: the new triangle's normal stays within a bound of the
+// removed triangle's on that edge, and the crease with the triangle outside
+// does not sharpen past a bound.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "kernels/void_region.h"
+#include "mesh/vec3.h"
+
+namespace ninety {
+
+struct AngleBounds {
+  double max_angle = 90.0;  // degrees
+  double min_angle = 0.0;   // degrees
+  double margin = 1e-7;     // degrees kept inside both bounds
+  double fold_angle = 40.0;   // new vs removed triangle normal, degrees
+  double crease_angle = 60.0;  // new triangle vs outside neighbour, degrees
+
+  // Derived: cosines of the effective bounds.
+  double cos_max = 0, cos_min = 1, cos_fold = 0, cos_crease = 0;
+  void finalize();
+};
+
+// How an operator decides to commit.
+enum class AcceptMode {
+  Strict,        // every new triangle inside [min_angle, max_angle]
+  NonWorsening,  // no more obtuse, max angle not up, min angle not below floor
+  Improving,     // NonWorsening and strictly fewer obtuse triangles
+};
+
+// A triangle's angles in degrees, robust (atan2 of |cross| and dot).
+void triangle_angles(Vec3 a, Vec3 b, Vec3 c, double out[3]);
+// True when some angle of (a, b, c) exceeds max_angle (exact cosine test).
+bool is_bad_triangle(Vec3 a, Vec3 b, Vec3 c, double cos_max);
+
+class FanConstraints {
+ public:
+  // Captures the ring geometry and what the removed triangles were like.
+  FanConstraints(const CornerMesh& mesh, const VoidRegion& region, const AngleBounds& bounds, AcceptMode mode);
+
+  // -infinity when p is not acceptable; otherwise larger is better
+  // (the smallest angle created, penalised by obtuse triangles in the
+  // relaxed modes).
+  double score(Vec3 p) const;
+  // True when no point of triangle (q0, q1, q2) can be acceptable because it
+  // lies wholly inside one exclusion region (a convex one: a diametral ball or
+  // the outside of a slab plane). Only valid in Strict mode with max <= 90.
+  bool excludes_triangle(Vec3 q0, Vec3 q1, Vec3 q2) const;
+  bool can_prune() const { return mode_ == AcceptMode::Strict && bounds_.max_angle <= 90.0; }
+
+  Vec3 center() const { return center_; }  // centroid of the ring
+  double radius() const { return radius_; }  // ring's distance from its centroid
+  Vec3 mean_normal() const { return mean_normal_; }
+  int32_t old_obtuse() const { return old_obtuse_; }
+
+ private:
+  double score_relaxed(Vec3 p) const;
+
+  AngleBounds bounds_;
+  AcceptMode mode_;
+  int32_t m_ = 0;
+  std::vector<Vec3> a_, b_, e_, inner_, outer_;
+  std::vector<double> elen_;
+  std::vector<uint8_t> has_outer_;
+  std::vector<double> old_crease_cos_;
+  Vec3 center_, mean_normal_;
+  double radius_ = 0;
+  int32_t old_obtuse_ = 0;
+  double old_max_angle_ = 0;
+};
+
+}  // namespace ninety

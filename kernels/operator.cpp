@@ -1,0 +1,95 @@
+// Operator names, the candidate voids of a bad triangle, and the dispatch
+// from an operator to its kernel (see operator.h).
+#include "kernels/operator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ninety {
+
+namespace {
+const char* const kNames[kOperatorCount] = {"relocation", "ejection", "injection", "attractor_ejection",
+                                            "repeller_injection"};
+}
+
+const char* operator_name(Operator op) { return kNames[static_cast<int>(op)]; }
+
+bool parse_operator(const std::string& name, Operator& op) {
+  for (int i = 0; i < kOperatorCount; ++i)
+    if (name == kNames[i]) {
+      op = static_cast<Operator>(i);
+      return true;
+    }
+  return false;
+}
+
+int32_t largest_angle_corner(const CornerMesh& mesh, int32_t t) {
+  // The largest angle faces the longest edge.
+  int32_t best = 3 * t;
+  double best_len = -1;
+  for (int k = 0; k < 3; ++k) {
+    int32_t c = 3 * t + k;
+    double len = norm2(position(mesh, mesh.V[CornerMesh::next(c)]) - position(mesh, mesh.V[CornerMesh::prev(c)]));
+    if (len > best_len) {
+      best_len = len;
+      best = c;
+    }
+  }
+  return best;
+}
+
+std::vector<std::array<int32_t, 2>> ejection_pairs(const CornerMesh& mesh, int32_t t, double) {
+  const int32_t c = largest_angle_corner(mesh, t);
+  const int32_t a = mesh.V[c], b = mesh.V[CornerMesh::next(c)], d = mesh.V[CornerMesh::prev(c)];
+  return {{a, b}, {a, d}, {b, d}};
+}
+
+std::vector<std::vector<int32_t>> injection_face_sets(const CornerMesh& mesh, int32_t t, double) {
+  const int32_t c = largest_angle_corner(mesh, t);
+  auto across = [&](int32_t corner) { return mesh.O[corner] < 0 ? -1 : CornerMesh::face_of(mesh.O[corner]); };
+  const int32_t n0 = across(c), n1 = across(CornerMesh::next(c)), n2 = across(CornerMesh::prev(c));
+  std::vector<std::vector<int32_t>> sets;
+  // Pentagons first (a 5-valent new vertex), then the hexagon, then the quad.
+  if (n0 >= 0 && n1 >= 0) sets.push_back({t, n0, n1});
+  if (n0 >= 0 && n2 >= 0) sets.push_back({t, n0, n2});
+  if (n0 >= 0 && n1 >= 0 && n2 >= 0) sets.push_back({t, n0, n1, n2});
+  if (n0 >= 0) sets.push_back({t, n0});
+  if (n0 < 0 && n1 >= 0 && n2 >= 0) sets.push_back({t, n1, n2});
+  return sets;
+}
+
+bool attractor_eject(OperatorContext& ctx, int32_t t, int32_t u, int32_t v, RandomStream& rng);
+bool repeller_inject(OperatorContext& ctx, int32_t t, const std::vector<int32_t>& faces, RandomStream& rng);
+
+bool apply_operator(Operator op, OperatorContext& ctx, int32_t t, RandomStream& rng) {
+  CornerMesh& mesh = ctx.mesh;
+  switch (op) {
+    case Operator::Relocation: {
+      const int32_t c = largest_angle_corner(mesh, t);
+      for (int32_t corner : {c, CornerMesh::next(c), CornerMesh::prev(c)})
+        if (relocate_vertex(ctx, mesh.V[corner], ctx.mode, rng)) return true;
+      return false;
+    }
+    case Operator::Ejection:
+      for (auto [u, v] : ejection_pairs(mesh, t, ctx.bounds.cos_max))
+        if (eject_edge(ctx, u, v, ctx.mode, rng)) return true;
+      return false;
+    case Operator::Injection:
+      for (const auto& faces : injection_face_sets(mesh, t, ctx.bounds.cos_max))
+        if (inject_into(ctx, faces, ctx.mode, rng)) return true;
+      return false;
+    case Operator::AttractorEjection:
+      for (auto [u, v] : ejection_pairs(mesh, t, ctx.bounds.cos_max)) {
+        if (!mesh.face_alive(t)) return true;
+        if (attractor_eject(ctx, t, u, v, rng)) return true;
+      }
+      return false;
+    case Operator::RepellerInjection:
+      for (const auto& faces : injection_face_sets(mesh, t, ctx.bounds.cos_max))
+        if (repeller_inject(ctx, t, faces, rng)) return true;
+      return false;
+  }
+  return false;
+}
+
+}  // namespace ninety

@@ -1,0 +1,71 @@
+// The five constrained-resampling operators of MeshImp, applied to one bad
+// triangle. Each either commits an improvement that keeps the quality
+// contract (see fan_constraints.h) or leaves the mesh exactly as it was.
+// A kernel knows nothing of passes, threads or who schedules it.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "kernels/dart_sampler.h"
+#include "kernels/fan_constraints.h"
+#include "kernels/random_stream.h"
+#include "kernels/void_region.h"
+#include "mesh/corner_mesh.h"
+#include "surface/surface_index.h"
+
+namespace ninety {
+
+enum class Operator : int {
+  Relocation = 0,
+  Ejection = 1,
+  Injection = 2,
+  AttractorEjection = 3,
+  RepellerInjection = 4,
+};
+constexpr int kOperatorCount = 5;
+const char* operator_name(Operator op);
+// Parses "relocation", "ejection", ...; false when unknown.
+bool parse_operator(const std::string& name, Operator& op);
+
+// Where the mesh's boundary vertices lie on the input boundary polyline.
+struct BoundaryTrack {
+  std::vector<int32_t> segment_of_vertex;  // input boundary segment per vertex slot, -1 inside
+  std::vector<int32_t> next_segment;       // along the input boundary loop
+  double corner_angle = 30.0;              // turning angle (degrees) that makes a fixed corner
+  void init(const CornerMesh& mesh, const SurfaceIndex& surface);
+};
+
+struct OperatorContext {
+  CornerMesh& mesh;
+  const SurfaceIndex& surface;
+  BoundaryTrack& boundary;
+  AngleBounds bounds;
+  SamplerOptions sampler;
+  AcceptMode mode = AcceptMode::Strict;
+  int64_t darts = 0;  // darts thrown, for statistics
+};
+
+// Extra preference among acceptable points (higher is better), or -inf to
+// refuse one; used by the attractor and repeller pulls.
+using Preference = std::function<double(Vec3)>;
+
+// Applies `op` to bad triangle t; true when the mesh changed.
+bool apply_operator(Operator op, OperatorContext& ctx, int32_t t, RandomStream& rng);
+
+// The building blocks, exposed for the composite operators and the tests.
+bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStream& rng,
+                     const Preference& preference = nullptr);
+bool eject_edge(OperatorContext& ctx, int32_t u, int32_t v, AcceptMode mode, RandomStream& rng);
+bool inject_into(OperatorContext& ctx, const std::vector<int32_t>& faces, AcceptMode mode, RandomStream& rng);
+// The void-filling step shared by ejection and injection.
+bool resample_closed_void(OperatorContext& ctx, const VoidRegion& region, AcceptMode mode, RandomStream& rng);
+// The candidate voids of each operator for a bad triangle.
+std::vector<std::array<int32_t, 2>> ejection_pairs(const CornerMesh& mesh, int32_t t, double cos_max);
+std::vector<std::vector<int32_t>> injection_face_sets(const CornerMesh& mesh, int32_t t, double cos_max);
+// The triangle's corner with the largest angle.
+int32_t largest_angle_corner(const CornerMesh& mesh, int32_t t);
+
+}  // namespace ninety

@@ -1,0 +1,130 @@
+// Relocation: remove one vertex and its edges, resample it in the void. An
+// interior vertex is resampled on the input triangles under its star; a
+// boundary vertex slides along the input boundary polyline between its two
+// boundary neighbours, and a boundary corner never moves.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "kernels/operator.h"
+#include "kernels/surface_domain.h"
+
+namespace ninety {
+
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+// The input boundary path from `from` to `to` (working boundary vertices),
+// as segment pieces, with the input segment of each piece.
+bool boundary_path(const OperatorContext& ctx, int32_t from, int32_t to, SampleDomain& pieces,
+                   std::vector<int32_t>& piece_segment) {
+  const auto& seg = ctx.surface.boundary_segments();
+  const auto& track = ctx.boundary;
+  int32_t s = track.segment_of_vertex[from];
+  const int32_t last = track.segment_of_vertex[to];
+  if (s < 0 || last < 0) return false;
+  pieces.arity = 2;
+  pieces.clear();
+  piece_segment.clear();
+  Vec3 start = position(ctx.mesh, from);
+  for (int steps = 0; steps < 64; ++steps) {
+    Vec3 end = (s == last) ? position(ctx.mesh, to) : ctx.surface.vertex(seg[2 * s + 1]);
+    pieces.points.insert(pieces.points.end(), {start, end});
+    piece_segment.push_back(s);
+    if (s == last) return true;
+    s = track.next_segment[s];
+    if (s < 0) return false;
+    start = ctx.surface.vertex(seg[2 * s]);
+  }
+  return false;
+}
+
+bool relocate_boundary_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStream& rng,
+                              const Preference& preference) {
+  CornerMesh& mesh = ctx.mesh;
+  auto& track = ctx.boundary;
+  if (track.segment_of_vertex.empty() || track.segment_of_vertex[v] < 0) return false;
+  VoidRegion region;
+  if (!build_boundary_fan(mesh, v, region)) return false;
+  // The boundary runs ring.back() -> v -> ring.front(); a sharp turn is a corner.
+  const int32_t before = region.ring.back(), after = region.ring.front();
+  const Vec3 pv = position(mesh, v);
+  const Vec3 d0 = normalized(pv - position(mesh, before)), d1 = normalized(position(mesh, after) - pv);
+  if (dot(d0, d1) < std::cos(track.corner_angle * kDegree)) return false;
+  // An input vertex with a sharp turn is a corner too, wherever its neighbours are.
+  const auto& seg = ctx.surface.boundary_segments();
+  const int32_t s = track.segment_of_vertex[v];
+  const Vec3 s0 = ctx.surface.vertex(seg[2 * s]);
+  if (norm(s0 - pv) == 0) {
+    // v sits on an input vertex: check the input polyline's turn there.
+    for (std::size_t q = 0; q < seg.size() / 2; ++q) {
+      if (track.next_segment[q] != s) continue;
+      Vec3 din = normalized(s0 - ctx.surface.vertex(seg[2 * q]));
+      Vec3 dout = normalized(ctx.surface.vertex(seg[2 * s + 1]) - s0);
+      if (dot(din, dout) < std::cos(track.corner_angle * kDegree)) return false;
+      break;
+    }
+  }
+  SampleDomain pieces;
+  std::vector<int32_t> piece_segment;
+  if (!boundary_path(ctx, before, after, pieces, piece_segment)) return false;
+
+  FanConstraints fan(mesh, region, ctx.bounds, mode);
+  auto score = [&](Vec3 p) {
+    double sc = fan.score(p);
+    if (preference && std::isfinite(sc)) sc = preference(p);
+    return sc;
+  };
+  SampleResult r = throw_darts(pieces, {}, ctx.sampler, rng, score, nullptr);
+  ctx.darts += r.darts;
+  if (!r.found) return false;
+  // The piece the point came from names its input segment.
+  int32_t best_piece = 0;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < piece_segment.size(); ++i) {
+    double d = norm(closest_point_on_segment(r.point, pieces.points[2 * i], pieces.points[2 * i + 1]) - r.point);
+    if (d < best_d) {
+      best_d = d;
+      best_piece = static_cast<int32_t>(i);
+    }
+  }
+  mesh.x[v] = r.point.x;
+  mesh.y[v] = r.point.y;
+  mesh.z[v] = r.point.z;
+  track.segment_of_vertex[v] = piece_segment[best_piece];
+  return true;
+}
+
+}  // namespace
+
+bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStream& rng,
+                     const Preference& preference) {
+  CornerMesh& mesh = ctx.mesh;
+  if (mesh.is_boundary_vertex(v)) return relocate_boundary_vertex(ctx, v, mode, rng, preference);
+  std::vector<int32_t> star;
+  vertex_star(mesh, v, star);
+  VoidRegion region;
+  if (!build_closed_void(mesh, star, region) || region.interior.size() != 1) return false;
+  FanConstraints fan(mesh, region, ctx.bounds, mode);
+  SampleDomain domain;
+  surface_domain(ctx.surface, fan.center(), fan.radius(), fan.mean_normal(), domain);
+  std::vector<Vec3> seeds;
+  if (!preference) seeds.push_back(ctx.surface.closest_point(fan.center()).point);
+  auto score = [&](Vec3 p) {
+    double sc = fan.score(p);
+    if (preference && std::isfinite(sc)) sc = preference(p);
+    return sc;
+  };
+  PruneFunction prune;
+  if (fan.can_prune()) prune = [&](Vec3 a, Vec3 b, Vec3 c) { return fan.excludes_triangle(a, b, c); };
+  SampleResult r = throw_darts(domain, seeds, ctx.sampler, rng, score, prune);
+  ctx.darts += r.darts;
+  if (!r.found) return false;
+  mesh.x[v] = r.point.x;
+  mesh.y[v] = r.point.y;
+  mesh.z[v] = r.point.z;
+  return true;
+}
+
+}  // namespace ninety

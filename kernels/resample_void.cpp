@@ -1,0 +1,51 @@
+// Ejection and injection: cut a closed void around the bad triangle and fill
+// it with one sampled vertex. Ejection removes two adjacent vertices (the
+// mesh loses one); injection removes only edges (the mesh gains one).
+#include <algorithm>
+
+#include "kernels/operator.h"
+#include "kernels/surface_domain.h"
+
+namespace ninety {
+
+bool resample_closed_void(OperatorContext& ctx, const VoidRegion& region, AcceptMode mode, RandomStream& rng) {
+  FanConstraints fan(ctx.mesh, region, ctx.bounds, mode);
+  if (mode == AcceptMode::Improving && fan.old_obtuse() == 0) return false;
+  SampleDomain domain;
+  surface_domain(ctx.surface, fan.center(), fan.radius(), fan.mean_normal(), domain);
+  std::vector<Vec3> seeds{ctx.surface.closest_point(fan.center()).point};
+  auto score = [&](Vec3 p) { return fan.score(p); };
+  PruneFunction prune;
+  if (fan.can_prune()) prune = [&](Vec3 a, Vec3 b, Vec3 c) { return fan.excludes_triangle(a, b, c); };
+  SampleResult r = throw_darts(domain, seeds, ctx.sampler, rng, score, prune);
+  ctx.darts += r.darts;
+  if (!r.found) return false;
+  const int32_t pv = refill_void(ctx.mesh, region, r.point);
+  auto& track = ctx.boundary.segment_of_vertex;
+  if (!track.empty()) {
+    if (static_cast<int32_t>(track.size()) <= pv) track.resize(static_cast<std::size_t>(pv) + 1, -1);
+    track[pv] = -1;
+  }
+  return true;
+}
+
+bool eject_edge(OperatorContext& ctx, int32_t u, int32_t v, AcceptMode mode, RandomStream& rng) {
+  const CornerMesh& mesh = ctx.mesh;
+  if (mesh.is_boundary_vertex(u) || mesh.is_boundary_vertex(v)) return false;
+  std::vector<int32_t> faces, star_v;
+  vertex_star(mesh, u, faces);
+  vertex_star(mesh, v, star_v);
+  for (int32_t t : star_v)
+    if (std::find(faces.begin(), faces.end(), t) == faces.end()) faces.push_back(t);
+  VoidRegion region;
+  if (!build_closed_void(mesh, faces, region) || region.interior.size() != 2) return false;
+  return resample_closed_void(ctx, region, mode, rng);
+}
+
+bool inject_into(OperatorContext& ctx, const std::vector<int32_t>& faces, AcceptMode mode, RandomStream& rng) {
+  VoidRegion region;
+  if (!build_closed_void(ctx.mesh, faces, region) || !region.interior.empty()) return false;
+  return resample_closed_void(ctx, region, mode, rng);
+}
+
+}  // namespace ninety

@@ -1,0 +1,25 @@
+// Collects the candidate input triangles under a void (see surface_domain.h).
+#include "kernels/surface_domain.h"
+
+#include <algorithm>
+
+namespace ninety {
+
+void surface_domain(const SurfaceIndex& surface, Vec3 center, double radius, Vec3 mean_normal, SampleDomain& out) {
+  std::vector<int32_t> near;
+  surface.triangles_near(center, radius, near);
+  // Embree reports in traversal order; sort so the pool is the same on every run.
+  std::sort(near.begin(), near.end());
+  out.arity = 3;
+  out.clear();
+  for (int32_t t : near) {
+    // Triangles facing away (the far side of a thin part) cannot host a
+    // vertex that keeps the void's orientation.
+    if (dot(surface.triangle_normal(t), mean_normal) < 0.2) continue;
+    Vec3 a = surface.corner(t, 0), b = surface.corner(t, 1), c = surface.corner(t, 2);
+    if (norm(closest_point_on_triangle(center, a, b, c) - center) > radius) continue;
+    out.points.insert(out.points.end(), {a, b, c});
+  }
+}
+
+}  // namespace ninety

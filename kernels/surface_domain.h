@@ -1,0 +1,13 @@
+// The pieces of the input surface a new vertex may be sampled on: input
+// triangles overlapping the void's ball and facing the same way as the void.
+#pragma once
+#include <vector>
+
+#include "kernels/dart_sampler.h"
+#include "surface/surface_index.h"
+
+namespace ninety {
+
+void surface_domain(const SurfaceIndex& surface, Vec3 center, double radius, Vec3 mean_normal, SampleDomain& out);
+
+}  // namespace ninety

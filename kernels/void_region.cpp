@@ -1,0 +1,138 @@
+// Cutting voids out of the corner table and re-filling them (see void_region.h).
+#include "kernels/void_region.h"
+
+#include <algorithm>
+
+namespace ninety {
+
+Vec3 face_normal(const CornerMesh& mesh, int32_t t) {
+  Vec3 a = position(mesh, mesh.V[3 * t]), b = position(mesh, mesh.V[3 * t + 1]), c = position(mesh, mesh.V[3 * t + 2]);
+  return normalized(cross(b - a, c - a));
+}
+
+void vertex_star(const CornerMesh& mesh, int32_t v, std::vector<int32_t>& faces) {
+  std::vector<int32_t> corners;
+  mesh.corners_around(v, corners);
+  faces.clear();
+  for (int32_t c : corners) faces.push_back(CornerMesh::face_of(c));
+}
+
+bool build_closed_void(const CornerMesh& mesh, const std::vector<int32_t>& faces, VoidRegion& out) {
+  out.faces = faces;
+  out.interior.clear();
+  out.ring.clear();
+  out.outside.clear();
+  out.inner_normal.clear();
+  out.closed = true;
+  auto in_set = [&](int32_t t) { return std::find(faces.begin(), faces.end(), t) != faces.end(); };
+
+  struct Edge {
+    int32_t from, to, outside;
+    Vec3 normal;
+  };
+  std::vector<Edge> edges;
+  for (int32_t t : faces) {
+    Vec3 n = face_normal(mesh, t);
+    for (int k = 0; k < 3; ++k) {
+      int32_t c = 3 * t + k, o = mesh.O[c];
+      if (o < 0 || !in_set(CornerMesh::face_of(o)))
+        edges.push_back({mesh.V[CornerMesh::next(c)], mesh.V[CornerMesh::prev(c)], o, n});
+    }
+  }
+  const std::size_t k = edges.size();
+  if (k < 3) return false;
+  for (std::size_t i = 0; i < k; ++i)
+    for (std::size_t j = i + 1; j < k; ++j)
+      if (edges[i].from == edges[j].from) return false;  // the ring touches itself
+
+  std::size_t cur = 0;
+  for (std::size_t step = 0; step < k; ++step) {
+    out.ring.push_back(edges[cur].from);
+    out.outside.push_back(edges[cur].outside);
+    out.inner_normal.push_back(edges[cur].normal);
+    std::size_t nxt = k;
+    for (std::size_t j = 0; j < k; ++j)
+      if (edges[j].from == edges[cur].to) nxt = j;
+    if (nxt == k) return false;
+    cur = nxt;
+    if (cur == 0 && step + 1 < k) return false;  // more than one boundary cycle
+  }
+  if (cur != 0) return false;
+
+  for (int32_t t : faces)
+    for (int j = 0; j < 3; ++j) {
+      int32_t v = mesh.V[3 * t + j];
+      if (std::find(out.ring.begin(), out.ring.end(), v) == out.ring.end() &&
+          std::find(out.interior.begin(), out.interior.end(), v) == out.interior.end())
+        out.interior.push_back(v);
+    }
+  // A disk has F = k + 2n - 2 triangles.
+  if (faces.size() != k + 2 * out.interior.size() - 2) return false;
+
+  // Each ring vertex keeps (its triangles - removed ones + 2): at least 3 inside the mesh.
+  for (int32_t b : out.ring) {
+    int32_t removed = 0;
+    for (int32_t t : faces)
+      for (int j = 0; j < 3; ++j) removed += (mesh.V[3 * t + j] == b);
+    int32_t after = mesh.valence(b) - removed + 2;
+    if (after < 3 && !mesh.is_boundary_vertex(b)) return false;
+  }
+  return true;
+}
+
+bool build_boundary_fan(const CornerMesh& mesh, int32_t v, VoidRegion& out) {
+  std::vector<int32_t> corners;
+  mesh.corners_around(v, corners);
+  if (corners.empty() || mesh.O[CornerMesh::prev(corners.front())] >= 0) return false;
+  out.faces.clear();
+  out.ring.clear();
+  out.outside.clear();
+  out.inner_normal.clear();
+  out.interior.assign(1, v);
+  out.closed = false;
+  for (int32_t c : corners) {
+    int32_t t = CornerMesh::face_of(c);
+    out.faces.push_back(t);
+    out.ring.push_back(mesh.V[CornerMesh::next(c)]);
+    out.outside.push_back(mesh.O[c]);
+    out.inner_normal.push_back(face_normal(mesh, t));
+  }
+  out.ring.push_back(mesh.V[CornerMesh::prev(corners.back())]);
+  return true;
+}
+
+int32_t refill_void(CornerMesh& mesh, const VoidRegion& region, Vec3 p) {
+  for (int32_t t : region.faces) mesh.free_face(t);
+  for (int32_t v : region.interior) mesh.free_vertex(v);
+  const int32_t pv = mesh.allocate_vertex();
+  mesh.x[pv] = p.x;
+  mesh.y[pv] = p.y;
+  mesh.z[pv] = p.z;
+  const int32_t m = region.edges();
+  std::vector<int32_t> nf(m);
+  for (int32_t i = 0; i < m; ++i) nf[i] = mesh.allocate_face();
+  for (int32_t i = 0; i < m; ++i) {
+    const int32_t t = nf[i];
+    mesh.V[3 * t] = region.ring[i];
+    mesh.V[3 * t + 1] = region.ring[region.ring_next(i)];
+    mesh.V[3 * t + 2] = pv;
+    // The corner at p faces the ring edge; link it with the triangle outside.
+    mesh.O[3 * t + 2] = region.outside[i];
+    if (region.outside[i] >= 0) mesh.O[region.outside[i]] = 3 * t + 2;
+    // The corner at ring[i] faces (ring[i+1], p), shared with the next new triangle.
+    if (region.closed || i + 1 < m) {
+      const int32_t u = nf[(i + 1) % m];
+      mesh.O[3 * t] = 3 * u + 1;
+      mesh.O[3 * u + 1] = 3 * t;
+    } else {
+      mesh.O[3 * t] = -1;
+    }
+    if (!region.closed && i == 0) mesh.O[3 * t + 1] = -1;
+    mesh.vertex_corner[region.ring[i]] = 3 * t;
+  }
+  if (!region.closed) mesh.vertex_corner[region.ring.back()] = 3 * nf[m - 1] + 1;
+  mesh.vertex_corner[pv] = 3 * nf[0] + 2;
+  return pv;
+}
+
+}  // namespace ninety

@@ -1,0 +1,46 @@
+// Options and report of a remeshing run (plain structs; the command line and
+// the JSON live in tools/).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "kernels/dart_sampler.h"
+#include "kernels/operator.h"
+
+namespace ninety {
+
+struct RemeshOptions {
+  double max_angle = 90.0;        // degrees: every angle at most this
+  double min_angle = -1.0;        // degrees; negative = the input's own minimum angle
+  uint64_t seed = 1;
+  int max_passes = 60;            // rounds of the schedule (a round = 5 operator passes)
+  double time_limit = 300.0;      // seconds
+  int threads = 0;                // 0 = all cores
+  bool quiet = false;             // no progress line on stderr
+  SamplerOptions sampler;
+  int stuck_rounds_before_relaxing = 2;  // rounds without progress before partial-improvement mode
+};
+
+struct OperatorCounters {
+  int64_t attempts = 0;
+  int64_t successes = 0;
+};
+
+struct QualitySummary {
+  int64_t vertices = 0, faces = 0, obtuse = 0;
+  double min_angle = 0, max_angle = 0;
+};
+
+struct RemeshReport {
+  QualitySummary in, out;
+  int passes = 0;           // rounds of the schedule
+  int operator_passes = 0;  // single-operator passes
+  double seconds = 0;
+  double min_angle_bound = 0, max_angle_bound = 90;
+  std::string stop_reason;  // "non-obtuse", "max-passes", "time-limit"
+  std::array<OperatorCounters, kOperatorCount> operators{};
+  int64_t darts = 0;
+};
+
+}  // namespace ninety

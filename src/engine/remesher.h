@@ -1,0 +1,63 @@
+// Remesher: the pass driver. It keeps the input surface index beside the
+// working mesh and runs operator passes chosen by a Schedule until no bad
+// (obtuse) triangle is left or a limit is hit. A pass visits every bad
+// triangle, worst first, and applies the pass's operator to it.
+#pragma once
+#include <chrono>
+#include <functional>
+#include <memory>
+
+#include "engine/remesh_options.h"
+#include "engine/schedule.h"
+#include "kernels/operator.h"
+#include "mesh/corner_mesh.h"
+#include "mesh/flat_mesh.h"
+#include "surface/surface_index.h"
+
+namespace ninety {
+
+struct PassResult {
+  Operator op = Operator::Relocation;
+  int64_t obtuse_before = 0, obtuse_after = 0;
+  OperatorCounters counters;
+};
+
+// Angle statistics of a mesh's live triangles.
+QualitySummary summarize(const CornerMesh& mesh, double max_angle);
+
+class Remesher {
+ public:
+  // `input` must already be validated (an oriented manifold, no zero-area face).
+  Remesher(const FlatMesh& input, const RemeshOptions& options);
+
+  // One pass of `op` over every current bad triangle.
+  PassResult run_pass(Operator op);
+  // Passes until done or a limit; fills the report.
+  RemeshReport run(Schedule& schedule);
+  // Called after every pass (progress display, invariant checks in tests).
+  std::function<void(const PassResult&, const ScheduleState&)> on_pass;
+  // Polled between triangles: true stops the run at the next safe point.
+  std::function<bool()> should_stop;
+
+  const CornerMesh& mesh() const { return mesh_; }
+  const SurfaceIndex& surface() const { return *surface_; }
+  const AngleBounds& bounds() const { return bounds_; }
+  FlatMesh result() const { return mesh_.to_flat(); }
+  int64_t count_bad() const;
+  ScheduleState& state() { return state_; }
+
+ private:
+  bool out_of_time() const;
+
+  RemeshOptions options_;
+  std::unique_ptr<SurfaceIndex> surface_;
+  CornerMesh mesh_;
+  BoundaryTrack boundary_;
+  AngleBounds bounds_;
+  ScheduleState state_;
+  RemeshReport report_;
+  std::chrono::steady_clock::time_point start_;
+  bool stopped_ = false;
+};
+
+}  // namespace ninety

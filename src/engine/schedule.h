@@ -1,0 +1,53 @@
+// Schedule: which operator the next pass applies. The engine sees schedules
+// only through this interface, so learned schedules (rl/) plug in without
+// the engine knowing them.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "engine/remesh_options.h"
+#include "kernels/operator.h"
+
+namespace ninety {
+
+// What a schedule may look at before choosing.
+struct ScheduleState {
+  int64_t obtuse = 0;
+  int64_t obtuse_initial = 0;
+  int64_t vertices = 0;
+  int operator_pass = 0;
+  int effort = 0;  // raised each round that made no progress
+  std::array<OperatorCounters, kOperatorCount> counters{};
+};
+
+class Schedule {
+ public:
+  virtual ~Schedule() = default;
+  virtual Operator next(const ScheduleState& state) = 0;
+  virtual std::string name() const = 0;
+};
+
+// The reference order: relocation, ejection, injection, attractor ejection,
+// repeller injection, again and again.
+class FixedSchedule : public Schedule {
+ public:
+  Operator next(const ScheduleState& state) override {
+    return static_cast<Operator>(state.operator_pass % kOperatorCount);
+  }
+  std::string name() const override { return "fixed"; }
+};
+
+// A uniformly random operator per pass, from its own seeded stream.
+class RandomSchedule : public Schedule {
+ public:
+  explicit RandomSchedule(uint64_t seed) : seed_(seed) {}
+  Operator next(const ScheduleState& state) override;
+  std::string name() const override { return "random"; }
+
+ private:
+  uint64_t seed_;
+};
+
+}  // namespace ninety

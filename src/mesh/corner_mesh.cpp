@@ -1,0 +1,153 @@
+// Builds and edits the corner table of CornerMesh (see corner_mesh.h).
+#include "mesh/corner_mesh.h"
+
+#include <algorithm>
+#include <cstdint>
+
+namespace ninety {
+
+CornerMesh CornerMesh::from_flat(const FlatMesh& mesh) {
+  CornerMesh m;
+  m.x = mesh.x;
+  m.y = mesh.y;
+  m.z = mesh.z;
+  m.V = mesh.faces;
+  const int32_t corners = static_cast<int32_t>(m.V.size());
+  m.O.assign(m.V.size(), -1);
+  m.vertex_corner.assign(m.x.size(), -1);
+
+  // Match each corner's facing edge (from, to) with a corner facing (to, from):
+  // sort corners by their undirected edge key.
+  struct EdgeCorner {
+    uint64_t key;
+    int32_t corner;
+  };
+  std::vector<EdgeCorner> edges(m.V.size());
+  for (int32_t c = 0; c < corners; ++c) {
+    uint64_t a = static_cast<uint32_t>(m.V[next(c)]);
+    uint64_t b = static_cast<uint32_t>(m.V[prev(c)]);
+    edges[c] = {std::min(a, b) << 32 | std::max(a, b), c};
+  }
+  std::sort(edges.begin(), edges.end(), [](const EdgeCorner& l, const EdgeCorner& r) {
+    return l.key != r.key ? l.key < r.key : l.corner < r.corner;
+  });
+  for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
+    if (edges[i].key == edges[i + 1].key) {
+      m.O[edges[i].corner] = edges[i + 1].corner;
+      m.O[edges[i + 1].corner] = edges[i].corner;
+      ++i;
+    }
+  }
+  for (int32_t c = 0; c < corners; ++c) m.vertex_corner[m.V[c]] = c;
+  m.live_faces_ = corners / 3;
+  m.live_vertices_ = 0;
+  for (int32_t v = 0; v < m.vertex_slots(); ++v) {
+    if (m.vertex_corner[v] >= 0)
+      ++m.live_vertices_;
+    else
+      m.free_vertices_.push_back(v);
+  }
+  return m;
+}
+
+FlatMesh CornerMesh::to_flat() const {
+  FlatMesh out;
+  std::vector<int32_t> new_index(x.size(), -1);
+  for (int32_t v = 0; v < vertex_slots(); ++v) {
+    if (!vertex_alive(v)) continue;
+    new_index[v] = static_cast<int32_t>(out.x.size());
+    out.add_vertex(x[v], y[v], z[v]);
+  }
+  out.faces.reserve(static_cast<std::size_t>(live_faces_) * 3);
+  for (int32_t t = 0; t < face_slots(); ++t) {
+    if (!face_alive(t)) continue;
+    out.add_face(new_index[V[3 * t]], new_index[V[3 * t + 1]], new_index[V[3 * t + 2]]);
+  }
+  return out;
+}
+
+void CornerMesh::corners_around(int32_t v, std::vector<int32_t>& out) const {
+  out.clear();
+  const int32_t start = vertex_corner[v];
+  if (start < 0) return;
+  // Walk clockwise to the boundary (or all the way round).
+  int32_t first = start;
+  for (;;) {
+    int32_t c = swing_cw(first);
+    if (c < 0 || c == start) break;
+    first = c;
+  }
+  int32_t c = first;
+  do {
+    out.push_back(c);
+    c = swing_ccw(c);
+  } while (c >= 0 && c != first);
+}
+
+bool CornerMesh::is_boundary_vertex(int32_t v) const {
+  const int32_t start = vertex_corner[v];
+  int32_t c = start;
+  do {
+    if (O[next(c)] < 0) return true;
+    c = next(O[next(c)]);
+  } while (c != start);
+  return false;
+}
+
+int32_t CornerMesh::valence(int32_t v) const {
+  std::vector<int32_t> ring;
+  corners_around(v, ring);
+  return static_cast<int32_t>(ring.size());
+}
+
+int32_t CornerMesh::allocate_face() {
+  ++live_faces_;
+  if (!free_faces_.empty()) {
+    int32_t t = free_faces_.back();
+    free_faces_.pop_back();
+    return t;
+  }
+  V.resize(V.size() + 3, -1);
+  O.resize(O.size() + 3, -1);
+  return face_slots() - 1;
+}
+
+int32_t CornerMesh::allocate_vertex() {
+  ++live_vertices_;
+  if (!free_vertices_.empty()) {
+    int32_t v = free_vertices_.back();
+    free_vertices_.pop_back();
+    return v;
+  }
+  x.push_back(0);
+  y.push_back(0);
+  z.push_back(0);
+  vertex_corner.push_back(-1);
+  return vertex_slots() - 1;
+}
+
+void CornerMesh::free_face(int32_t t) {
+  --live_faces_;
+  for (int k = 0; k < 3; ++k) {
+    V[3 * t + k] = -1;
+    O[3 * t + k] = -1;
+  }
+  free_faces_.push_back(t);
+}
+
+void CornerMesh::free_vertex(int32_t v) {
+  --live_vertices_;
+  vertex_corner[v] = -1;
+  free_vertices_.push_back(v);
+}
+
+void CornerMesh::reserve_slots(int32_t faces, int32_t vertices) {
+  V.reserve(static_cast<std::size_t>(faces) * 3);
+  O.reserve(static_cast<std::size_t>(faces) * 3);
+  x.reserve(vertices);
+  y.reserve(vertices);
+  z.reserve(vertices);
+  vertex_corner.reserve(vertices);
+}
+
+}  // namespace ninety

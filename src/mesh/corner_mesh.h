@@ -1,0 +1,71 @@
+// CornerMesh: the working triangle mesh as flat arrays and a corner table.
+//
+// Corner c = 3*t + k is the k-th corner of triangle t. V[c] is its vertex and
+// O[c] the corner opposite it across the edge it faces (the edge from
+// V[next(c)] to V[prev(c)]), or -1 where that edge is on the boundary.
+// Positions are structure-of-arrays. Deleted triangles have V[3t] == -1 and
+// deleted vertices have vertex_corner[v] == -1; both are reused from free
+// lists, and compact() renumbers at the end. Nothing is a pointer.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "mesh/flat_mesh.h"
+
+namespace ninety {
+
+class CornerMesh {
+ public:
+  std::vector<double> x, y, z;
+  std::vector<int32_t> V, O;
+  std::vector<int32_t> vertex_corner;  // one incident corner per vertex, -1 when dead
+
+  // Builds the corner table. The input must be an oriented manifold with
+  // boundary (see validate_mesh); unreferenced vertices stay dead slots.
+  static CornerMesh from_flat(const FlatMesh& mesh);
+  // Live triangles and referenced vertices, renumbered densely in slot order.
+  FlatMesh to_flat() const;
+
+  static int32_t next(int32_t c) { return (c % 3 == 2) ? c - 2 : c + 1; }
+  static int32_t prev(int32_t c) { return (c % 3 == 0) ? c + 2 : c - 1; }
+  static int32_t face_of(int32_t c) { return c / 3; }
+
+  int32_t face_slots() const { return static_cast<int32_t>(V.size() / 3); }
+  int32_t vertex_slots() const { return static_cast<int32_t>(x.size()); }
+  bool face_alive(int32_t t) const { return V[3 * t] >= 0; }
+  bool vertex_alive(int32_t v) const { return vertex_corner[v] >= 0; }
+  int32_t live_faces() const { return live_faces_; }
+  int32_t live_vertices() const { return live_vertices_; }
+
+  // Around a vertex: the corner of the next triangle counter-clockwise
+  // (across the edge V[c]->V[prev(c)]) or clockwise, -1 at a boundary.
+  int32_t swing_ccw(int32_t c) const {
+    int32_t o = O[next(c)];
+    return o < 0 ? -1 : next(o);
+  }
+  int32_t swing_cw(int32_t c) const {
+    int32_t o = O[prev(c)];
+    return o < 0 ? -1 : prev(o);
+  }
+
+  // The corners at v in counter-clockwise order; for a boundary vertex the
+  // first is the one whose edge to V[next(c)] is a boundary edge.
+  void corners_around(int32_t v, std::vector<int32_t>& out) const;
+  bool is_boundary_vertex(int32_t v) const;
+  int32_t valence(int32_t v) const;  // number of incident triangles
+
+  // Slot management for topology edits.
+  int32_t allocate_face();
+  int32_t allocate_vertex();
+  void free_face(int32_t t);
+  void free_vertex(int32_t v);
+
+  // Reserve capacity so that allocations in a pass do not reallocate.
+  void reserve_slots(int32_t faces, int32_t vertices);
+
+ private:
+  std::vector<int32_t> free_faces_, free_vertices_;
+  int32_t live_faces_ = 0, live_vertices_ = 0;
+};
+
+}  // namespace ninety

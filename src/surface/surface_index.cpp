@@ -1,0 +1,256 @@
+// Embree-backed ball and closest-point queries on the input surface.
+#include "surface/surface_index.h"
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace ninety {
+
+struct SurfaceIndex::Embree {
+  RTCDevice device = nullptr;
+  RTCScene triangles = nullptr;
+  RTCScene segments = nullptr;  // user geometry over the boundary segments
+  std::vector<float> segment_bounds;  // 6 per segment
+  ~Embree() {
+    if (triangles) rtcReleaseScene(triangles);
+    if (segments) rtcReleaseScene(segments);
+    if (device) rtcReleaseDevice(device);
+  }
+};
+
+namespace {
+
+struct CollectQuery {
+  std::vector<int32_t>* out;
+};
+
+bool collect_primitive(RTCPointQueryFunctionArguments* args) {
+  static_cast<CollectQuery*>(args->userPtr)->out->push_back(static_cast<int32_t>(args->primID));
+  return false;
+}
+
+struct ClosestQuery {
+  const SurfaceIndex* index;
+  Vec3 p;
+  SurfaceIndex::Closest best;
+  double best_d2;
+};
+
+bool closest_primitive(RTCPointQueryFunctionArguments* args) {
+  auto* q = static_cast<ClosestQuery*>(args->userPtr);
+  const auto t = static_cast<int32_t>(args->primID);
+  Vec3 c = closest_point_on_triangle(q->p, q->index->corner(t, 0), q->index->corner(t, 1),
+                                     q->index->corner(t, 2));
+  double d2 = norm2(c - q->p);
+  if (d2 < q->best_d2 || (d2 == q->best_d2 && t < q->best.triangle)) {
+    q->best_d2 = d2;
+    q->best.point = c;
+    q->best.triangle = t;
+    // Shrink the search ball (float radius, padded so that ties are still seen).
+    float r = static_cast<float>(std::sqrt(d2)) * 1.0001f + 1e-30f;
+    if (r < args->query->radius) {
+      args->query->radius = r;
+      return true;
+    }
+  }
+  return false;
+}
+
+void segment_bounds(const RTCBoundsFunctionArguments* args) {
+  const float* b = static_cast<const float*>(args->geometryUserPtr) + 6 * args->primID;
+  args->bounds_o->lower_x = b[0];
+  args->bounds_o->lower_y = b[1];
+  args->bounds_o->lower_z = b[2];
+  args->bounds_o->upper_x = b[3];
+  args->bounds_o->upper_y = b[4];
+  args->bounds_o->upper_z = b[5];
+}
+
+void throw_on_error(RTCDevice device, const char* what) {
+  if (rtcGetDeviceError(device) != RTC_ERROR_NONE)
+    throw std::runtime_error(std::string("Embree failed: ") + what);
+}
+
+RTCPointQuery make_query(Vec3 c, float radius) {
+  RTCPointQuery q;
+  q.x = static_cast<float>(c.x);
+  q.y = static_cast<float>(c.y);
+  q.z = static_cast<float>(c.z);
+  q.time = 0;
+  q.radius = radius;
+  return q;
+}
+
+}  // namespace
+
+SurfaceIndex::SurfaceIndex(const FlatMesh& input) : input_(input), embree_(new Embree) {
+  const std::size_t nv = input_.num_vertices(), nf = input_.num_faces();
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (std::size_t i = 0; i < nv; ++i) {
+    const double p[3] = {input_.x[i], input_.y[i], input_.z[i]};
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  }
+  bbox_diagonal_ = nv ? std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                  (hi[2] - lo[2]) * (hi[2] - lo[2]))
+                      : 0.0;
+
+  embree_->device = rtcNewDevice(nullptr);
+  if (!embree_->device) throw std::runtime_error("Embree: cannot create a device");
+  RTCDevice dev = embree_->device;
+
+  embree_->triangles = rtcNewScene(dev);
+  rtcSetSceneBuildQuality(embree_->triangles, RTC_BUILD_QUALITY_MEDIUM);
+  RTCGeometry geom = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                         3 * sizeof(float), nv));
+  for (std::size_t i = 0; i < nv; ++i) {
+    vb[3 * i] = static_cast<float>(input_.x[i]);
+    vb[3 * i + 1] = static_cast<float>(input_.y[i]);
+    vb[3 * i + 2] = static_cast<float>(input_.z[i]);
+  }
+  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                            3 * sizeof(unsigned), nf));
+  for (std::size_t i = 0; i < 3 * nf; ++i) ib[i] = static_cast<unsigned>(input_.faces[i]);
+  rtcCommitGeometry(geom);
+  rtcAttachGeometry(embree_->triangles, geom);
+  rtcReleaseGeometry(geom);
+  rtcCommitScene(embree_->triangles);
+  throw_on_error(dev, "building the triangle BVH");
+
+  // Boundary edges: directed edges whose reverse does not occur.
+  std::vector<uint64_t> directed(3 * nf);
+  for (std::size_t t = 0; t < nf; ++t)
+    for (int k = 0; k < 3; ++k) {
+      uint64_t a = static_cast<uint32_t>(input_.faces[3 * t + k]);
+      uint64_t b = static_cast<uint32_t>(input_.faces[3 * t + (k + 1) % 3]);
+      directed[3 * t + k] = a << 32 | b;
+    }
+  std::vector<uint64_t> sorted = directed;
+  std::sort(sorted.begin(), sorted.end());
+  for (uint64_t e : directed) {
+    uint64_t reverse = (e << 32) | (e >> 32);
+    if (!std::binary_search(sorted.begin(), sorted.end(), reverse)) {
+      boundary_segments_.push_back(static_cast<int32_t>(e >> 32));
+      boundary_segments_.push_back(static_cast<int32_t>(e & 0xffffffffu));
+    }
+  }
+  const std::size_t ns = boundary_segments_.size() / 2;
+  if (ns > 0) {
+    const float pad = static_cast<float>(1e-6 * bbox_diagonal_);
+    embree_->segment_bounds.resize(6 * ns);
+    for (std::size_t s = 0; s < ns; ++s) {
+      Vec3 a = vertex(boundary_segments_[2 * s]), b = vertex(boundary_segments_[2 * s + 1]);
+      float* o = &embree_->segment_bounds[6 * s];
+      o[0] = static_cast<float>(std::min(a.x, b.x)) - pad;
+      o[1] = static_cast<float>(std::min(a.y, b.y)) - pad;
+      o[2] = static_cast<float>(std::min(a.z, b.z)) - pad;
+      o[3] = static_cast<float>(std::max(a.x, b.x)) + pad;
+      o[4] = static_cast<float>(std::max(a.y, b.y)) + pad;
+      o[5] = static_cast<float>(std::max(a.z, b.z)) + pad;
+    }
+    embree_->segments = rtcNewScene(dev);
+    RTCGeometry user = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(user, static_cast<unsigned>(ns));
+    rtcSetGeometryUserData(user, embree_->segment_bounds.data());
+    rtcSetGeometryBoundsFunction(user, segment_bounds, nullptr);
+    rtcCommitGeometry(user);
+    rtcAttachGeometry(embree_->segments, user);
+    rtcReleaseGeometry(user);
+    rtcCommitScene(embree_->segments);
+    throw_on_error(dev, "building the boundary BVH");
+  }
+}
+
+SurfaceIndex::~SurfaceIndex() = default;
+
+void SurfaceIndex::triangles_near(Vec3 center, double radius, std::vector<int32_t>& out) const {
+  RTCPointQuery q = make_query(center, static_cast<float>(radius + 1e-6 * bbox_diagonal_));
+  RTCPointQueryContext ctx;
+  rtcInitPointQueryContext(&ctx);
+  CollectQuery cq{&out};
+  rtcPointQuery(embree_->triangles, &q, &ctx, collect_primitive, &cq);
+}
+
+void SurfaceIndex::segments_near(Vec3 center, double radius, std::vector<int32_t>& out) const {
+  if (!embree_->segments) return;
+  RTCPointQuery q = make_query(center, static_cast<float>(radius + 1e-6 * bbox_diagonal_));
+  RTCPointQueryContext ctx;
+  rtcInitPointQueryContext(&ctx);
+  CollectQuery cq{&out};
+  rtcPointQuery(embree_->segments, &q, &ctx, collect_primitive, &cq);
+}
+
+SurfaceIndex::Closest SurfaceIndex::closest_point(Vec3 p) const {
+  ClosestQuery cq{this, p, {}, std::numeric_limits<double>::infinity()};
+  RTCPointQuery q = make_query(p, std::numeric_limits<float>::infinity());
+  RTCPointQueryContext ctx;
+  rtcInitPointQueryContext(&ctx);
+  rtcPointQuery(embree_->triangles, &q, &ctx, closest_primitive, &cq);
+  cq.best.distance = std::sqrt(cq.best_d2);
+  return cq.best;
+}
+
+double SurfaceIndex::distance_to_boundary(Vec3 p) const {
+  double best = std::numeric_limits<double>::infinity();
+  const std::size_t ns = boundary_segments_.size() / 2;
+  if (ns == 0) return best;
+  // Grow the ball until it holds a segment; then the nearest is inside 2r.
+  std::vector<int32_t> near;
+  for (double r = 1e-4 * bbox_diagonal_; near.empty() && r < 4 * bbox_diagonal_; r *= 4) segments_near(p, r, near);
+  if (near.empty()) return best;
+  for (int32_t s : near) {
+    Vec3 c = closest_point_on_segment(p, vertex(boundary_segments_[2 * s]), vertex(boundary_segments_[2 * s + 1]));
+    best = std::min(best, norm(c - p));
+  }
+  // The nearest segment may lie outside the first hit box: search the ball of that radius.
+  near.clear();
+  segments_near(p, best, near);
+  for (int32_t s : near) {
+    Vec3 c = closest_point_on_segment(p, vertex(boundary_segments_[2 * s]), vertex(boundary_segments_[2 * s + 1]));
+    best = std::min(best, norm(c - p));
+  }
+  return best;
+}
+
+Vec3 SurfaceIndex::triangle_normal(int32_t t) const {
+  Vec3 a = corner(t, 0), b = corner(t, 1), c = corner(t, 2);
+  return normalized(cross(b - a, c - a));
+}
+
+Vec3 closest_point_on_segment(Vec3 p, Vec3 a, Vec3 b) {
+  Vec3 ab = b - a;
+  double l2 = norm2(ab);
+  double s = l2 > 0 ? dot(p - a, ab) / l2 : 0.0;
+  s = std::clamp(s, 0.0, 1.0);
+  return a + s * ab;
+}
+
+Vec3 closest_point_on_triangle(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
+  Vec3 ab = b - a, ac = c - a, ap = p - a;
+  double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  Vec3 bp = p - b;
+  double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
+  Vec3 cp = p - c;
+  double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
+  double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  double denom = 1.0 / (va + vb + vc);
+  return a + (vb * denom) * ab + (vc * denom) * ac;
+}
+
+}  // namespace ninety

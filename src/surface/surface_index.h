@@ -1,0 +1,58 @@
+// SurfaceIndex: the input surface, kept untouched beside the working mesh, with
+// an Embree BVH over its triangles (and one over its boundary segments) for
+// ball queries and closest points. New vertices are sampled on these triangles
+// (or, for boundary vertices, these segments), so every output vertex lies on
+// the input surface.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "mesh/flat_mesh.h"
+#include "mesh/vec3.h"
+
+namespace ninety {
+
+class SurfaceIndex {
+ public:
+  explicit SurfaceIndex(const FlatMesh& input);
+  ~SurfaceIndex();
+  SurfaceIndex(const SurfaceIndex&) = delete;
+  SurfaceIndex& operator=(const SurfaceIndex&) = delete;
+
+  // Input triangles whose bounding box overlaps the ball; appended to out.
+  void triangles_near(Vec3 center, double radius, std::vector<int32_t>& out) const;
+  // Input boundary segments (indices into boundary_segments()) near the ball.
+  void segments_near(Vec3 center, double radius, std::vector<int32_t>& out) const;
+
+  struct Closest {
+    Vec3 point;
+    int32_t triangle = -1;
+    double distance = 0;
+  };
+  // The closest point of the input surface to p (exact, double precision).
+  Closest closest_point(Vec3 p) const;
+  // Distance from p to the input boundary polyline (infinity without boundary).
+  double distance_to_boundary(Vec3 p) const;
+
+  Vec3 vertex(int32_t v) const { return {input_.x[v], input_.y[v], input_.z[v]}; }
+  Vec3 corner(int32_t t, int k) const { return vertex(input_.faces[3 * t + k]); }
+  Vec3 triangle_normal(int32_t t) const;  // unit
+  const FlatMesh& input() const { return input_; }
+  // Boundary edges of the input as vertex pairs, oriented as in their face.
+  const std::vector<int32_t>& boundary_segments() const { return boundary_segments_; }
+  double bbox_diagonal() const { return bbox_diagonal_; }
+
+ private:
+  struct Embree;
+  FlatMesh input_;
+  std::vector<int32_t> boundary_segments_;  // 2 per segment
+  double bbox_diagonal_ = 0;
+  std::unique_ptr<Embree> embree_;
+};
+
+// Closest point on triangle (a, b, c) to p (Ericson, Real-Time Collision Detection).
+Vec3 closest_point_on_triangle(Vec3 p, Vec3 a, Vec3 b, Vec3 c);
+Vec3 closest_point_on_segment(Vec3 p, Vec3 a, Vec3 b);
+
+}  // namespace ninety

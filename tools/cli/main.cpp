@@ -1,0 +1,49 @@
+// ninety: the command-line program. `ninety remesh`, `ninety stats`,
+// `ninety gen`; exit 0 on success, 2 on bad input, 1 on an internal error.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "commands.h"
+#include "mesh/input_error.h"
+
+namespace {
+
+void usage(std::FILE* to) {
+  std::fputs(
+      "usage: ninety COMMAND ...\n"
+      "  remesh IN -o OUT [--max-angle DEG] [--min-angle DEG|auto] [--seed S] [--max-passes N]\n"
+      "         [--time-limit SEC] [--report FILE.json] [--threads N] [--darts N] [--quiet]\n"
+      "  stats IN [--json] [--max-angle DEG]\n"
+      "  gen KIND --size N -o OUT [--seed S] [--jitter A] [--input MESH]\n"
+      "      KIND: sphere, torus, blobs, gyroid, subdivide, planar-holes, hemisphere, cylinder\n",
+      to);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    usage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  try {
+    if (command == "remesh") return ninety::cli::remesh_command(argc, argv);
+    if (command == "stats") return ninety::cli::stats_command(argc, argv);
+    if (command == "gen") return ninety::cli::gen_command(argc, argv);
+    std::fprintf(stderr, "ninety: unknown command '%s'\n", command.c_str());
+    usage(stderr);
+    return 2;
+  } catch (const ninety::InputError& e) {
+    std::fprintf(stderr, "ninety %s: error: %s\n", command.c_str(), e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "ninety %s: error: out of memory (the mesh is too big for this machine)\n", command.c_str());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ninety %s: internal error: %s\n", command.c_str(), e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,78 @@
+// `ninety remesh IN -o OUT ...`: makes a mesh non-obtuse (see README.md).
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "arguments.h"
+#include "commands.h"
+#include "engine/remesher.h"
+#include "io/read_mesh.h"
+#include "io/write_mesh.h"
+#include "mesh/input_error.h"
+#include "quality/mesh_validation.h"
+#include "report_json.h"
+
+namespace ninety::cli {
+
+int remesh_command(int argc, char** argv) {
+  Arguments args(argc, argv, 2,
+                 {"output", "max-angle", "min-angle", "seed", "max-passes", "time-limit", "report", "threads",
+                  "darts", "schedule"},
+                 {"quiet"});
+  if (args.positional().size() != 1) throw InputError("remesh needs exactly one input mesh (ninety remesh IN -o OUT)");
+  const std::string in = args.positional()[0];
+  const std::string out = args.text("output", "");
+  if (out.empty()) throw InputError("remesh needs an output file: -o OUT");
+
+  RemeshOptions opt;
+  opt.max_angle = args.number("max-angle", 90.0, 60.0, 179.0);
+  const std::string min_text = args.text("min-angle", "auto");
+  opt.min_angle = min_text == "auto" ? -1.0 : args.number("min-angle", 0.0, 0.0, 59.0);
+  opt.seed = args.unsigned_integer("seed", 1);
+  opt.max_passes = static_cast<int>(args.integer("max-passes", opt.max_passes, 1, 1000000));
+  opt.time_limit = args.number("time-limit", opt.time_limit, 0.0, 1e9);
+  opt.threads = static_cast<int>(args.integer("threads", 0, 0, 4096));
+  opt.sampler.darts = static_cast<int>(args.integer("darts", opt.sampler.darts, 1, 100000));
+  opt.quiet = args.has("quiet");
+  const std::string schedule_name = args.text("schedule", "fixed");
+  const std::string report_path = args.text("report", "");
+
+  check_output_differs_from_input(in, out);
+  if (!report_path.empty()) check_output_differs_from_input(in, report_path);
+  FlatMesh input = read_mesh(in);
+  validate_mesh(input, in);
+
+  Remesher remesher(input, opt);
+  if (!opt.quiet)
+    remesher.on_pass = [&](const PassResult& pass, const ScheduleState& state) {
+      std::fprintf(stderr, "pass %4d %-19s obtuse %9lld -> %9lld  (%lld/%lld)\n", state.operator_pass,
+                   operator_name(pass.op), static_cast<long long>(pass.obtuse_before),
+                   static_cast<long long>(pass.obtuse_after), static_cast<long long>(pass.counters.successes),
+                   static_cast<long long>(pass.counters.attempts));
+    };
+  FixedSchedule fixed;
+  RandomSchedule random(opt.seed);
+  Schedule* schedule = &fixed;
+  if (schedule_name == "random")
+    schedule = &random;
+  else if (schedule_name != "fixed")
+    throw InputError("option --schedule: unknown schedule '" + schedule_name + "' (fixed or random)");
+  RemeshReport report = remesher.run(*schedule);
+
+  write_mesh(out, remesher.result());
+  if (!report_path.empty()) write_text_atomically(report_path, report_to_json(report).dump(2) + "\n");
+  std::fprintf(stdout,
+               "%s: %lld obtuse of %lld -> %lld of %lld, vertices %lld -> %lld, min angle %.4f -> %.4f, "
+               "max angle %.4f -> %.4f, %d passes, %.2f s (%s)\n",
+               in.c_str(), static_cast<long long>(report.in.obtuse), static_cast<long long>(report.in.faces),
+               static_cast<long long>(report.out.obtuse), static_cast<long long>(report.out.faces),
+               static_cast<long long>(report.in.vertices), static_cast<long long>(report.out.vertices),
+               report.in.min_angle, report.out.min_angle, report.in.max_angle, report.out.max_angle, report.passes,
+               report.seconds, report.stop_reason.c_str());
+  if (report.stop_reason != "non-obtuse")
+    std::fprintf(stderr, "ninety remesh: stopped by %s with %lld obtuse triangles left; wrote the best mesh so far\n",
+                 report.stop_reason.c_str(), static_cast<long long>(report.out.obtuse));
+  return report.stop_reason == "interrupted" ? 3 : 0;
+}
+
+}  // namespace ninety::cli
