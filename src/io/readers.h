@@ -1,0 +1,57 @@
+// The per-format mesh readers behind read_mesh(), plus the small pieces they
+// share (error formatting, polygon checks). Internal to src/io: include it only
+// from the readers and from tests that parse meshes from strings.
+//
+// Every reader takes the whole file as one buffer (parsing from memory with
+// std::from_chars is what makes million-triangle files fast) and a path that is
+// only used to name the file in InputError messages.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <istream>
+#include <string>
+
+#include "mesh/flat_mesh.h"
+#include "mesh/input_error.h"
+
+namespace ninety {
+
+FlatMesh read_obj_buffer(const char* data, std::size_t size, const std::string& path);
+FlatMesh read_ply_buffer(const char* data, std::size_t size, const std::string& path);
+FlatMesh read_off_buffer(const char* data, std::size_t size, const std::string& path);
+
+// Stream front ends: slurp the stream, then parse the buffer.
+FlatMesh read_obj(std::istream& in, const std::string& path);
+FlatMesh read_ply(std::istream& in, const std::string& path);
+FlatMesh read_off(std::istream& in, const std::string& path);
+
+// The whole file as bytes; throws InputError "<path>: cannot read file: ..."
+std::string read_whole_file(const std::string& path);
+
+// "<path>:<line>: <what>" -- the one message shape for text formats.
+[[noreturn]] inline void throw_at_line(const std::string& path, std::size_t line,
+                                       const std::string& what) {
+  throw InputError(path + ":" + std::to_string(line) + ": " + what);
+}
+
+// "<path>: <what>" -- for errors that belong to the whole file.
+[[noreturn]] inline void throw_in_file(const std::string& path, const std::string& what) {
+  throw InputError(path + ": " + what);
+}
+
+// Position of the first corner that repeats an earlier corner of the same
+// polygon, or `count` when all corners differ. A repeated corner makes a
+// zero-area sliver, so every reader rejects it (naming the index as the file
+// spells it, which only the reader knows).
+inline std::size_t first_repeated_corner(const int32_t* corners, std::size_t count) {
+  if (count == 3)  // the common case, without the loops
+    return corners[1] == corners[0]                                 ? 1
+           : (corners[2] == corners[0] || corners[2] == corners[1]) ? 2
+                                                                    : 3;
+  for (std::size_t i = 1; i < count; ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (corners[i] == corners[j]) return i;
+  return count;
+}
+
+}  // namespace ninety

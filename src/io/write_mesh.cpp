@@ -1,0 +1,240 @@
+// write_mesh: buffered formatting with std::to_chars into a temporary file,
+// then fsync + rename for atomicity.
+#include "io/write_mesh.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+#include <vector>
+
+#include "mesh/input_error.h"
+
+namespace ninety {
+namespace {
+
+// What went wrong at the system level, carried up to write_mesh, which adds
+// the path and cleans up.
+struct WriteFailure {
+  std::string what;
+};
+
+[[noreturn]] void fail_with_errno(const char* action) {
+  throw WriteFailure{std::string(action) + ": " + std::strerror(errno)};
+}
+
+// Collects output in a 1 MiB buffer and hands it to write() in big pieces.
+class BufferedFile {
+ public:
+  explicit BufferedFile(int fd) : fd_(fd) { buffer_.reserve(kCapacity); }
+
+  // Room for one formatted line (or binary record) at the end of the buffer.
+  char* reserve(std::size_t n) {
+    if (buffer_.size() + n > kCapacity) flush();
+    const std::size_t old = buffer_.size();
+    buffer_.resize(old + n);
+    return buffer_.data() + old;
+  }
+  // Gives back the part of the last reserve() that was not used.
+  void commit(char* end) { buffer_.resize(static_cast<std::size_t>(end - buffer_.data())); }
+
+  void append(const std::string& text) {
+    char* p = reserve(text.size());
+    std::memcpy(p, text.data(), text.size());
+  }
+
+  void flush() {
+    const char* p = buffer_.data();
+    std::size_t left = buffer_.size();
+    while (left > 0) {
+      const ssize_t put = ::write(fd_, p, left);
+      if (put < 0) {
+        if (errno == EINTR) continue;
+        fail_with_errno("write failed");
+      }
+      p += put;
+      left -= static_cast<std::size_t>(put);
+    }
+    buffer_.clear();
+  }
+
+ private:
+  static constexpr std::size_t kCapacity = std::size_t(1) << 20;
+  int fd_;
+  std::vector<char> buffer_;
+};
+
+// Shortest digits that parse back to exactly `value` (C++17 to_chars).
+char* put_double(char* p, double value) { return std::to_chars(p, p + 32, value).ptr; }
+char* put_int(char* p, long long value) { return std::to_chars(p, p + 24, value).ptr; }
+
+// Room for "v " + 3 doubles (at most 24 chars each) + separators.
+constexpr std::size_t kLineRoom = 96;
+
+void write_obj(BufferedFile& out, const FlatMesh& mesh) {
+  out.append("# written by ninety: " + std::to_string(mesh.num_vertices()) + " vertices, " +
+             std::to_string(mesh.num_faces()) + " faces\n");
+  for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
+    char* p = out.reserve(kLineRoom);
+    *p++ = 'v', *p++ = ' ';
+    p = put_double(p, mesh.x[v]);
+    *p++ = ' ';
+    p = put_double(p, mesh.y[v]);
+    *p++ = ' ';
+    p = put_double(p, mesh.z[v]);
+    *p++ = '\n';
+    out.commit(p);
+  }
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+    char* p = out.reserve(kLineRoom);
+    *p++ = 'f';
+    for (int k = 0; k < 3; ++k) {
+      *p++ = ' ';
+      p = put_int(p, static_cast<long long>(mesh.faces[3 * f + k]) + 1);  // OBJ counts from 1
+    }
+    *p++ = '\n';
+    out.commit(p);
+  }
+}
+
+void write_off(BufferedFile& out, const FlatMesh& mesh) {
+  out.append("OFF\n" + std::to_string(mesh.num_vertices()) + " " +
+             std::to_string(mesh.num_faces()) + " 0\n");
+  for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
+    char* p = out.reserve(kLineRoom);
+    p = put_double(p, mesh.x[v]);
+    *p++ = ' ';
+    p = put_double(p, mesh.y[v]);
+    *p++ = ' ';
+    p = put_double(p, mesh.z[v]);
+    *p++ = '\n';
+    out.commit(p);
+  }
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+    char* p = out.reserve(kLineRoom);
+    *p++ = '3';
+    for (int k = 0; k < 3; ++k) {
+      *p++ = ' ';
+      p = put_int(p, mesh.faces[3 * f + k]);
+    }
+    *p++ = '\n';
+    out.commit(p);
+  }
+}
+
+bool host_is_little_endian() {
+  const uint16_t probe = 1;
+  unsigned char first;
+  std::memcpy(&first, &probe, 1);
+  return first == 1;
+}
+
+// Copies a scalar in little-endian byte order, whatever the host's.
+template <class T>
+char* put_le(char* p, T value, bool swap) {
+  std::memcpy(p, &value, sizeof(T));
+  if (swap)
+    for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(p[i], p[sizeof(T) - 1 - i]);
+  return p + sizeof(T);
+}
+
+void write_ply(BufferedFile& out, const FlatMesh& mesh) {
+  out.append("ply\nformat binary_little_endian 1.0\ncomment written by ninety\nelement vertex " +
+             std::to_string(mesh.num_vertices()) +
+             "\nproperty double x\nproperty double y\nproperty double z\nelement face " +
+             std::to_string(mesh.num_faces()) +
+             "\nproperty list uchar int vertex_indices\nend_header\n");
+  const bool swap = !host_is_little_endian();
+  for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
+    char* p = out.reserve(24);
+    p = put_le(p, mesh.x[v], swap);
+    p = put_le(p, mesh.y[v], swap);
+    put_le(p, mesh.z[v], swap);
+  }
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+    char* p = out.reserve(13);
+    *p++ = 3;
+    for (int k = 0; k < 3; ++k) p = put_le(p, mesh.faces[3 * f + k], swap);
+  }
+}
+
+std::string lowercase_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return ext;
+}
+
+// Makes the rename itself durable; a failure here loses nothing we promised
+// (the file is complete either way), so it is not an error.
+void sync_directory_of(const std::string& path) {
+  std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+}
+
+}  // namespace
+
+void write_mesh(const std::string& path, const FlatMesh& mesh) {
+  using Writer = void (*)(BufferedFile&, const FlatMesh&);
+  const std::string ext = lowercase_extension(path);
+  Writer writer = ext == ".obj"   ? write_obj
+                  : ext == ".off" ? write_off
+                  : ext == ".ply" ? write_ply
+                                  : nullptr;
+  if (!writer)
+    throw InputError(path + ": unknown mesh file extension '" + ext +
+                     "' (expected .obj, .ply or .off)");
+
+  const int32_t vertex_count = static_cast<int32_t>(mesh.num_vertices());
+  for (std::size_t i = 0; i < mesh.faces.size(); ++i)
+    if (mesh.faces[i] < 0 || mesh.faces[i] >= vertex_count)
+      throw std::invalid_argument("write_mesh: face " + std::to_string(i / 3) +
+                                  " refers to vertex " + std::to_string(mesh.faces[i]) + " of " +
+                                  std::to_string(vertex_count));
+
+  // Same directory as the target, so the rename cannot cross file systems.
+  const std::string temp = path + ".tmp." + std::to_string(::getpid());
+  int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0)
+    throw InputError(path + ": cannot write: cannot create " + temp + ": " + std::strerror(errno));
+  try {
+    BufferedFile out(fd);
+    writer(out, mesh);
+    out.flush();
+    if (::fsync(fd) != 0) fail_with_errno("fsync failed");
+    const int closing = fd;
+    fd = -1;
+    if (::close(closing) != 0) fail_with_errno("close failed");
+    if (::rename(temp.c_str(), path.c_str()) != 0) fail_with_errno("rename into place failed");
+  } catch (...) {
+    if (fd >= 0) ::close(fd);
+    ::unlink(temp.c_str());
+    try {
+      throw;
+    } catch (const WriteFailure& failure) {
+      throw InputError(path + ": cannot write: " + failure.what);
+    }
+  }
+  sync_directory_of(path);
+}
+
+void check_output_differs_from_input(const std::string& input, const std::string& output) {
+  std::error_code error;
+  // equivalent() reports an error unless both exist; a missing file cannot
+  // be overwritten by accident, so that case is fine.
+  if (std::filesystem::equivalent(input, output, error) && !error)
+    throw InputError(output + ": output is the same file as the input '" + input +
+                     "'; refusing to overwrite the input (choose another output path)");
+}
+
+}  // namespace ninety

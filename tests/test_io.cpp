@@ -1,0 +1,472 @@
+// Tests of the mesh readers and writers: round trips, format variants, every
+// error kind, atomic writes.
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "io/read_mesh.h"
+#include "io/readers.h"
+#include "io/write_mesh.h"
+#include "mesh/input_error.h"
+
+namespace fs = std::filesystem;
+using namespace ninety;
+
+namespace {
+
+// A fresh directory under the system temp dir, removed at scope exit.
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::random_device rd;
+    path = fs::temp_directory_path() /
+           ("ninety_test_io_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  std::string file(const std::string& name) const { return (path / name).string(); }
+};
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+FlatMesh obj(const std::string& text, const std::string& name = "mem.obj") {
+  std::istringstream in(text);
+  return read_obj(in, name);
+}
+FlatMesh ply(const std::string& text, const std::string& name = "mem.ply") {
+  std::istringstream in(text);
+  return read_ply(in, name);
+}
+FlatMesh off(const std::string& text, const std::string& name = "mem.off") {
+  std::istringstream in(text);
+  return read_off(in, name);
+}
+
+// The message of the InputError that `read` throws ("" if none).
+template <class F>
+std::string error_of(F&& read) {
+  try {
+    read();
+  } catch (const InputError& e) { return e.what(); }
+  return "";
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+// Coordinates chosen to break anything short of shortest-round-trip output.
+FlatMesh awkward_mesh() {
+  FlatMesh m;
+  m.add_vertex(0.1, 1.0 / 3.0, -0.0);
+  m.add_vertex(1e-300, 5e-324, std::numeric_limits<double>::max());
+  m.add_vertex(3.141592653589793, -2.718281828459045e10, 123456789.000000001);
+  m.add_vertex(std::nextafter(1.0, 2.0), -std::numeric_limits<double>::min(), 1e22);
+  m.add_face(0, 1, 2);
+  m.add_face(0, 2, 3);
+  m.add_face(3, 2, 1);
+  return m;
+}
+
+// Appends a scalar in the requested byte order, to build binary PLY bodies.
+template <class T>
+void put(std::string& out, T value, bool big_endian) {
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &value, sizeof(T));
+  if (big_endian) std::reverse(bytes, bytes + sizeof(T));  // the test host is little endian
+  out.append(bytes, sizeof(T));
+}
+
+}  // namespace
+
+TEST_CASE("io: round trip is bit exact for every format", "[io]") {
+  TempDir dir;
+  const FlatMesh mesh = awkward_mesh();
+  for (const char* name : {"m.obj", "m.off", "m.ply", "UPPER.OBJ"}) {
+    SECTION(name) {
+      const std::string path = dir.file(name);
+      write_mesh(path, mesh);
+      const FlatMesh back = read_mesh(path);
+      CHECK(same_bits(back.x, mesh.x));
+      CHECK(same_bits(back.y, mesh.y));
+      CHECK(same_bits(back.z, mesh.z));
+      CHECK(back.faces == mesh.faces);
+    }
+  }
+}
+
+TEST_CASE("io: OBJ index forms, negatives, extra columns, CRLF, comments", "[io]") {
+  const std::string text =
+      "# a comment\r\n"
+      "mtllib x.mtl\r\n"
+      "o thing\r\n"
+      "\r\n"
+      "v 0 0 0 1.0\r\n"          // w ignored
+      "v 1 0 0 0.5 0.5 0.5\r\n"  // colour ignored
+      "v +1 1 0\r\n"
+      "v 0 1e0 0\r\n"
+      "vt 0 0\r\nvn 0 0 1\r\ng group\r\ns off\r\nusemtl red\r\n"
+      "f 1/1 2/2 3/3\r\n"
+      "f 1//1 3//1 4//1\r\n"
+      "f 1/1/1 2/1/1 3/1/1 # trailing comment\r\n"
+      "f -4 -3 -1\r\n"
+      "l 1 2\r\n";
+  const FlatMesh m = obj(text);
+  REQUIRE(m.num_vertices() == 4);
+  CHECK(m.x == std::vector<double>{0, 1, 1, 0});
+  CHECK(m.y == std::vector<double>{0, 0, 1, 1});
+  CHECK(m.faces == std::vector<int32_t>{0, 1, 2, 0, 2, 3, 0, 1, 2, 0, 1, 3});
+}
+
+TEST_CASE("io: OBJ polygons are triangulated with their winding", "[io]") {
+  SECTION("convex quad: two triangles over the same four corners") {
+    const FlatMesh m = obj("v 0 0 0\nv 2 0 0\nv 2 1 0\nv 0 1 0\nf 1 2 3 4\n");
+    REQUIRE(m.num_faces() == 2);
+    for (std::size_t f = 0; f < 2; ++f) {  // counter-clockwise, like the quad
+      const int32_t* c = &m.faces[3 * f];
+      const double cross = (m.x[c[1]] - m.x[c[0]]) * (m.y[c[2]] - m.y[c[0]]) -
+                           (m.y[c[1]] - m.y[c[0]]) * (m.x[c[2]] - m.x[c[0]]);
+      CHECK(cross > 0);
+    }
+  }
+  SECTION("non-convex L in a tilted plane: ears, not a fan") {
+    // An L-shaped hexagon whose fan from corner 0 would leave the polygon,
+    // rotated out of the xy plane so the best-fit plane matters.
+    const double pts[6][2] = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
+    std::string text;
+    for (const auto& p : pts)
+      text += "v " + std::to_string(p[0]) + " " + std::to_string(p[1] * 0.6) + " " +
+              std::to_string(p[1] * 0.8) + "\n";
+    // Start at the reflex corner (1,1) so that a fan from the first corner
+    // would produce triangles outside the polygon.
+    text += "f 4 5 6 1 2 3\n";
+    const FlatMesh m = obj(text);
+    REQUIRE(m.num_faces() == 4);
+    double area = 0;
+    for (std::size_t f = 0; f < 4; ++f) {
+      const int32_t* c = &m.faces[3 * f];
+      // Unproject: u = x, v = y / 0.6.
+      auto u = [&](int k) { return m.x[c[k]]; };
+      auto v = [&](int k) { return m.y[c[k]] / 0.6; };
+      const double cross = (u(1) - u(0)) * (v(2) - v(0)) - (v(1) - v(0)) * (u(2) - u(0));
+      CHECK(cross > 0);  // every triangle keeps the polygon's winding
+      area += cross / 2;
+    }
+    CHECK(area == Approx(3.0));  // the L's area: no triangle sticks out
+  }
+}
+
+TEST_CASE("io: PLY ascii with extra properties and elements", "[io]") {
+  const std::string text =
+      "ply\r\n"
+      "format ascii 1.0\r\n"
+      "comment made by hand\r\n"
+      "obj_info nothing\r\n"
+      "element vertex 4\r\n"
+      "property float32 x\r\n"
+      "property float nx\r\n"
+      "property double y\r\n"
+      "property list uchar float extra\r\n"
+      "property int z\r\n"
+      "property uchar red\r\n"
+      "element face 2\r\n"
+      "property int flags\r\n"
+      "property list uchar int vertex_indices\r\n"
+      "property list uint8 float texcoord\r\n"
+      "element edge 1\r\n"
+      "property int vertex1\r\n"
+      "property list int int others\r\n"
+      "end_header\r\n"
+      "0 9 0 2 1.5 2.5 0 255\r\n"
+      "1 9 0 0 0 7\r\n"
+      "1.5 9 1 1 0.25 2 128\r\n"
+      "0 9 1 0 2 0\r\n"
+      "7 4 0 1 2 3 2 0.5 0.5\r\n"
+      "8 3 3 2 1 0\r\n"
+      "0 3 1 2 3\r\n";
+  const FlatMesh m = ply(text);
+  CHECK(m.x == std::vector<double>{0, 1, 1.5, 0});
+  CHECK(m.y == std::vector<double>{0, 0, 1, 1});
+  CHECK(m.z == std::vector<double>{0, 0, 2, 2});
+  CHECK(m.num_faces() == 3);  // a quad and a triangle
+  CHECK(std::vector<int32_t>(m.faces.end() - 3, m.faces.end()) == std::vector<int32_t>{3, 2, 1});
+}
+
+TEST_CASE("io: PLY binary little and big endian, mixed scalar types", "[io]") {
+  for (const bool big : {false, true}) {
+    SECTION(big ? "big endian" : "little endian") {
+      std::string data = "ply\nformat ";
+      data += big ? "binary_big_endian" : "binary_little_endian";
+      data +=
+          " 1.0\n"
+          "element vertex 3\n"
+          "property float x\nproperty uchar red\nproperty double y\n"
+          "property short z\nproperty list uchar ushort junk\n"
+          "element material 1\nproperty list int uint16 stuff\nproperty int8 k\n"
+          "element face 1\n"
+          "property uchar flags\nproperty list uint8 uint32 vertex_index\n"
+          "end_header\n";
+      const float xs[3] = {0.5f, 1.25f, -3.0f};
+      const double ys[3] = {0.1, 0.2, 1.0 / 3.0};
+      const int16_t zs[3] = {-7, 0, 300};
+      for (int v = 0; v < 3; ++v) {
+        put(data, xs[v], big);
+        put<uint8_t>(data, 200, big);
+        put(data, ys[v], big);
+        put(data, zs[v], big);
+        put<uint8_t>(data, 2, big);
+        put<uint16_t>(data, 1, big);
+        put<uint16_t>(data, 2, big);
+      }
+      put<int32_t>(data, 2, big);  // the material element: skipped
+      put<uint16_t>(data, 5, big);
+      put<uint16_t>(data, 6, big);
+      put<int8_t>(data, -1, big);
+      put<uint8_t>(data, 0, big);  // flags
+      put<uint8_t>(data, 3, big);
+      put<uint32_t>(data, 2, big);
+      put<uint32_t>(data, 0, big);
+      put<uint32_t>(data, 1, big);
+      const FlatMesh m = ply(data);
+      CHECK(m.x == std::vector<double>{0.5, 1.25, -3.0});
+      CHECK(same_bits(m.y, std::vector<double>{0.1, 0.2, 1.0 / 3.0}));
+      CHECK(m.z == std::vector<double>{-7, 0, 300});
+      CHECK(m.faces == std::vector<int32_t>{2, 0, 1});
+    }
+  }
+}
+
+TEST_CASE("io: OFF with comments, polygons and colour columns", "[io]") {
+  const FlatMesh m =
+      off("COFF # colours follow each vertex\n"
+          "# a comment line\n"
+          "\n"
+          "4 2 0\n"
+          "0 0 0 255 0 0 255\n"
+          "1 0 0 255 0 0 255\n"
+          "1 1 0 255 0 0 255\n"
+          "0 1 0 255 0 0 255\n"
+          "# faces\n"
+          "4 0 1 2 3 0.5 0.5 0.5\n"
+          "3 0 2 1\n");
+  CHECK(m.num_vertices() == 4);
+  CHECK(m.num_faces() == 3);
+  const FlatMesh counts_on_header = off("OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  CHECK(counts_on_header.faces == std::vector<int32_t>{0, 1, 2});
+}
+
+TEST_CASE("io: reads the bundled femur", "[io]") {
+  const FlatMesh m = read_mesh(std::string(NINETY_SOURCE_DIR) + "/data/fd_femur.obj");
+  CHECK(m.num_vertices() == 3940);
+  CHECK(m.num_faces() == 7876);
+}
+
+TEST_CASE("io: error: file missing", "[io]") {
+  TempDir dir;
+  const std::string path = dir.file("absent.obj");
+  const std::string e = error_of([&] { read_mesh(path); });
+  CHECK_THAT(e, Catch::Contains(path) && Catch::Contains("cannot open"));
+}
+
+TEST_CASE("io: error: file unreadable (a directory)", "[io]") {
+  TempDir dir;
+  fs::create_directory(dir.file("folder.obj"));
+  const std::string e = error_of([&] { read_mesh(dir.file("folder.obj")); });
+  CHECK_THAT(e, Catch::Contains("folder.obj") && Catch::Contains("directory"));
+}
+
+TEST_CASE("io: error: unknown extension", "[io]") {
+  CHECK_THAT(error_of([] { read_mesh("mesh.stl"); }),
+             Catch::Contains("mesh.stl") && Catch::Contains("unknown mesh file extension '.stl'"));
+  CHECK_THAT(error_of([] { read_mesh("noextension"); }), Catch::Contains("no extension"));
+  CHECK_THAT(error_of([] { write_mesh("out.stl", awkward_mesh()); }),
+             Catch::Contains("out.stl") && Catch::Contains("unknown mesh file extension"));
+}
+
+TEST_CASE("io: error: malformed number or line", "[io]") {
+  CHECK_THAT(error_of([] { obj("v 0 0 0\nv 1 0 0\nv 1 abc 0\nf 1 2 3\n", "bad.obj"); }),
+             Catch::Contains("bad.obj:3:") && Catch::Contains("malformed number 'abc'"));
+  CHECK_THAT(error_of([] { obj("v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3x\n", "bad.obj"); }),
+             Catch::Contains("bad.obj:4:") && Catch::Contains("malformed face index '3x'"));
+  CHECK_THAT(error_of([] { obj("v 0 0\n", "bad.obj"); }),
+             Catch::Contains("bad.obj:1:") &&
+                 Catch::Contains("vertex needs 3 coordinates (x y z), found 2"));
+  CHECK_THAT(error_of([] { obj("v 0 0 0\n1 2 3\n", "bad.obj"); }),
+             Catch::Contains("bad.obj:2:") && Catch::Contains("malformed line"));
+  CHECK_THAT(error_of([] { off("OFF\n3 1 0\n0 0 0\n1 0 zero\n0 1 0\n3 0 1 2\n", "bad.off"); }),
+             Catch::Contains("bad.off:4:") && Catch::Contains("malformed number 'zero'"));
+  CHECK_THAT(error_of([] { off("OFF\nthree 1 0\n", "bad.off"); }),
+             Catch::Contains("bad.off:2:") && Catch::Contains("malformed vertices count"));
+  CHECK_THAT(error_of([] {
+               ply("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                   "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                   "end_header\n0 0 0\n1 0 0\n0 1 q\n3 0 1 2\n",
+                   "bad.ply");
+             }),
+             Catch::Contains("bad.ply:12: vertex 2:") && Catch::Contains("malformed number 'q'"));
+  CHECK_THAT(error_of([] {
+               ply("ply\nformat ascii 1.0\nelement vertex 3\nproperty float128 x\n", "bad.ply");
+             }),
+             Catch::Contains("bad.ply:4:") && Catch::Contains("unknown property type 'float128'"));
+  CHECK_THAT(error_of([] { ply("solid stl\n", "bad.ply"); }),
+             Catch::Contains("bad.ply:1:") && Catch::Contains("not a PLY file"));
+}
+
+TEST_CASE("io: error: index out of range", "[io]") {
+  CHECK_THAT(error_of([] { obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "r.obj"); }),
+             Catch::Contains("r.obj:4:") && Catch::Contains("vertex index 9 out of range") &&
+                 Catch::Contains("3 vertices"));
+  CHECK_THAT(error_of([] { obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n", "r.obj"); }),
+             Catch::Contains("r.obj:4:") && Catch::Contains("vertex index -4 out of range"));
+  CHECK_THAT(error_of([] { obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n", "r.obj"); }),
+             Catch::Contains("r.obj:4:") && Catch::Contains("index 0 is invalid"));
+  CHECK_THAT(
+      error_of([] { off("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "r.off"); }),
+      Catch::Contains("r.off:6:") && Catch::Contains("vertex index 3 out of range (3 vertices)"));
+  std::string data =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 2\nproperty list uchar int vertex_indices\n"
+      "end_header\n";
+  for (int i = 0; i < 9; ++i) put<float>(data, static_cast<float>(i), false);
+  put<uint8_t>(data, 3, false);
+  for (int32_t i : {0, 1, 2}) put(data, i, false);
+  put<uint8_t>(data, 3, false);
+  for (int32_t i : {0, 1, 7}) put(data, i, false);
+  CHECK_THAT(error_of([&] { ply(data, "r.ply"); }),
+             Catch::Contains("r.ply: face 1:") &&
+                 Catch::Contains("vertex index 7 out of range (3 vertices)"));
+}
+
+TEST_CASE("io: error: NaN or infinite coordinate", "[io]") {
+  CHECK_THAT(error_of([] { obj("v 0 0 0\nv nan 0 0\n", "n.obj"); }),
+             Catch::Contains("n.obj:2:") && Catch::Contains("NaN or infinite"));
+  CHECK_THAT(error_of([] { off("OFF\n3 1 0\n0 0 0\n1 inf 0\n", "n.off"); }),
+             Catch::Contains("n.off:4:") && Catch::Contains("NaN or infinite"));
+  std::string data =
+      "ply\nformat binary_big_endian 1.0\nelement vertex 2\nproperty double x\n"
+      "property double y\nproperty double z\nend_header\n";
+  for (double d : {0.0, 0.0, 0.0, 1.0, std::numeric_limits<double>::quiet_NaN(), 0.0})
+    put(data, d, true);
+  CHECK_THAT(error_of([&] { ply(data, "n.ply"); }),
+             Catch::Contains("n.ply: vertex 1:") && Catch::Contains("NaN or infinite"));
+}
+
+TEST_CASE("io: error: truncated file", "[io]") {
+  CHECK_THAT(error_of([] { off("OFF\n3 1 0\n0 0 0\n1 0 0\n", "t.off"); }),
+             Catch::Contains("t.off:5:") && Catch::Contains("file ends after 2 of 3 vertices"));
+  CHECK_THAT(error_of([] { off("OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "t.off"); }),
+             Catch::Contains("t.off:7:") && Catch::Contains("file ends after 1 of 2 faces"));
+  CHECK_THAT(error_of([] {
+               ply("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                   "property float z\nelement face 2\nproperty list uchar int vertex_indices\n"
+                   "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+                   "t.ply");
+             }),
+             Catch::Contains("t.ply:") && Catch::Contains("face 1:") &&
+                 Catch::Contains("file ends early") && Catch::Contains("declares 2 face"));
+  std::string data =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+      "end_header\n";
+  for (int i = 0; i < 9; ++i) put<float>(data, static_cast<float>(i), false);
+  put<uint8_t>(data, 3, false);
+  put<int32_t>(data, 0, false);
+  put<int32_t>(data, 1, false);  // the third index is missing
+  CHECK_THAT(error_of([&] { ply(data, "t.ply"); }),
+             Catch::Contains("t.ply: face 0:") && Catch::Contains("file ends early"));
+  CHECK_THAT(error_of([] { ply("ply\nformat ascii 1.0\nelement vertex 3\n", "t.ply"); }),
+             Catch::Contains("t.ply:4:") && Catch::Contains("file ends inside the PLY header"));
+}
+
+TEST_CASE("io: error: face with fewer than 3 vertices", "[io]") {
+  CHECK_THAT(error_of([] { obj("v 0 0 0\nv 1 0 0\nf 1 2\n", "s.obj"); }),
+             Catch::Contains("s.obj:3:") && Catch::Contains("face has 2 vertices"));
+  CHECK_THAT(error_of([] { off("OFF\n2 1 0\n0 0 0\n1 0 0\n2 0 1\n", "s.off"); }),
+             Catch::Contains("s.off:5:") && Catch::Contains("face has 2 vertices"));
+  CHECK_THAT(error_of([] {
+               ply("ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+                   "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                   "end_header\n0 0 0\n1 0 0\n2 0 1\n",
+                   "s.ply");
+             }),
+             Catch::Contains("s.ply:12: face 0:") && Catch::Contains("face has 2 vertices"));
+}
+
+TEST_CASE("io: error: face with a repeated vertex index", "[io]") {
+  CHECK_THAT(error_of([] { obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -3\n", "d.obj"); }),
+             Catch::Contains("d.obj:4:") && Catch::Contains("repeats vertex index -3"));
+  CHECK_THAT(error_of([] { off("OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n4 0 1 2 1\n", "d.off"); }),
+             Catch::Contains("d.off:7:") && Catch::Contains("repeats vertex index 1"));
+  CHECK_THAT(error_of([] {
+               ply("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                   "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                   "end_header\n0 0 0\n1 0 0\n0 1 0\n3 2 2 1\n",
+                   "d.ply");
+             }),
+             Catch::Contains("d.ply:13: face 0:") && Catch::Contains("repeats vertex index 2"));
+}
+
+TEST_CASE("io: error: empty mesh", "[io]") {
+  CHECK_THAT(error_of([] { obj("# nothing\nv 0 0 0\n", "e.obj"); }),
+             Catch::Contains("e.obj") && Catch::Contains("no faces"));
+  CHECK_THAT(error_of([] { off("OFF\n0 0 0\n", "e.off"); }),
+             Catch::Contains("e.off") && Catch::Contains("no faces"));
+  CHECK_THAT(error_of([] { off("", "e.off"); }),
+             Catch::Contains("e.off") && Catch::Contains("no faces"));
+  CHECK_THAT(error_of([] {
+               ply("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                   "property float z\nend_header\n0 0 0\n",
+                   "e.ply");
+             }),
+             Catch::Contains("e.ply") && Catch::Contains("no faces"));
+}
+
+TEST_CASE("io: write is atomic and leaves no temporary", "[io]") {
+  TempDir dir;
+  const std::string path = dir.file("out.ply");
+  write_text(path, "old contents");
+  write_mesh(path, awkward_mesh());
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir.path))
+    names.push_back(entry.path().filename().string());
+  CHECK(names == std::vector<std::string>{"out.ply"});
+  CHECK(read_mesh(path).num_faces() == 3);  // replaced, not appended to
+}
+
+TEST_CASE("io: write into a missing directory throws and leaves nothing", "[io]") {
+  TempDir dir;
+  const std::string path = dir.file("missing/sub/out.obj");
+  CHECK_THAT(error_of([&] { write_mesh(path, awkward_mesh()); }),
+             Catch::Contains(path) && Catch::Contains("cannot write"));
+  CHECK(fs::is_empty(dir.path));
+}
+
+TEST_CASE("io: output path must differ from the input", "[io]") {
+  TempDir dir;
+  const std::string input = dir.file("in.obj");
+  write_mesh(input, awkward_mesh());
+  const std::string other_spelling = (dir.path / "." / "in.obj").string();
+  CHECK_THAT(error_of([&] { check_output_differs_from_input(input, other_spelling); }),
+             Catch::Contains("same file as the input"));
+  fs::create_hard_link(input, dir.file("link.obj"));
+  CHECK_THAT(error_of([&] { check_output_differs_from_input(input, dir.file("link.obj")); }),
+             Catch::Contains("same file"));
+  CHECK_NOTHROW(check_output_differs_from_input(input, dir.file("new.obj")));
+  write_mesh(dir.file("other.obj"), awkward_mesh());
+  CHECK_NOTHROW(check_output_differs_from_input(input, dir.file("other.obj")));
+}
