@@ -16,6 +16,7 @@ find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
 set(NINETY_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
@@ -26,7 +27,8 @@ file(GLOB_RECURSE NINETY_SOURCES CONFIGURE_DEPENDS
 add_library(ninety_engine STATIC ${NINETY_SOURCES})
 target_include_directories(ninety_engine PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ninety_engine PUBLIC embree TBB::tbb Eigen3::Eigen Threads::Threads)
+target_link_libraries(ninety_engine PUBLIC embree TBB::tbb Eigen3::Eigen Threads::Threads
+  nlohmann_json::nlohmann_json)
 target_compile_options(ninety_engine PRIVATE ${NINETY_WARNINGS})
 
 # Mesh generators (marching cubes, planar domains, jittered subdivision):

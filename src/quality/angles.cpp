@@ -1,0 +1,42 @@
+// Corner angles via atan2(|cross|, dot).
+#include "quality/angles.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+namespace ninety {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace
+
+double corner_angle_deg(const Eigen::Vector3d& corner, const Eigen::Vector3d& a,
+                        const Eigen::Vector3d& b) {
+  const Eigen::Vector3d u = a - corner, v = b - corner;
+  // atan2(0, 0) is 0, so a collapsed edge gives angle 0 rather than NaN.
+  return std::atan2(u.cross(v).norm(), u.dot(v)) * (180.0 / kPi);
+}
+
+std::array<double, 3> triangle_angles(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                      const Eigen::Vector3d& c) {
+  return {corner_angle_deg(a, b, c), corner_angle_deg(b, c, a), corner_angle_deg(c, a, b)};
+}
+
+std::array<double, 3> triangle_angles(const FlatMesh& mesh, std::size_t face) {
+  auto position = [&](int32_t v) {
+    const std::size_t i = static_cast<std::size_t>(v);
+    return Eigen::Vector3d(mesh.x[i], mesh.y[i], mesh.z[i]);
+  };
+  return triangle_angles(position(mesh.faces[3 * face]), position(mesh.faces[3 * face + 1]),
+                         position(mesh.faces[3 * face + 2]));
+}
+
+bool is_obtuse(double angle_deg, double max_angle_deg) {
+  return angle_deg > max_angle_deg + kAngleToleranceDeg;
+}
+
+bool is_obtuse(const std::array<double, 3>& angles_deg, double max_angle_deg) {
+  return is_obtuse(std::max({angles_deg[0], angles_deg[1], angles_deg[2]}), max_angle_deg);
+}
+
+}  // namespace ninety
