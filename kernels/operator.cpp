@@ -38,13 +38,23 @@ int32_t largest_angle_corner(const CornerMesh& mesh, int32_t t) {
   return best;
 }
 
-std::vector<std::array<int32_t, 2>> ejection_pairs(const CornerMesh& mesh, int32_t t, double) {
+std::vector<std::array<int32_t, 2>> ejection_pairs(const CornerMesh& mesh, int32_t t, bool wide) {
   const int32_t c = largest_angle_corner(mesh, t);
   const int32_t a = mesh.V[c], b = mesh.V[CornerMesh::next(c)], d = mesh.V[CornerMesh::prev(c)];
-  return {{a, b}, {a, d}, {b, d}};
+  std::vector<std::array<int32_t, 2>> pairs{{a, b}, {a, d}, {b, d}};
+  if (wide) {
+    // The obtuse vertex with each of its other neighbours.
+    std::vector<int32_t> corners;
+    mesh.corners_around(a, corners);
+    for (int32_t k : corners) {
+      const int32_t w = mesh.V[CornerMesh::next(k)];
+      if (w != b && w != d) pairs.push_back({a, w});
+    }
+  }
+  return pairs;
 }
 
-std::vector<std::vector<int32_t>> injection_face_sets(const CornerMesh& mesh, int32_t t, double) {
+std::vector<std::vector<int32_t>> injection_face_sets(const CornerMesh& mesh, int32_t t, bool wide) {
   const int32_t c = largest_angle_corner(mesh, t);
   auto across = [&](int32_t corner) { return mesh.O[corner] < 0 ? -1 : CornerMesh::face_of(mesh.O[corner]); };
   const int32_t n0 = across(c), n1 = across(CornerMesh::next(c)), n2 = across(CornerMesh::prev(c));
@@ -55,6 +65,18 @@ std::vector<std::vector<int32_t>> injection_face_sets(const CornerMesh& mesh, in
   if (n0 >= 0 && n1 >= 0 && n2 >= 0) sets.push_back({t, n0, n1, n2});
   if (n0 >= 0) sets.push_back({t, n0});
   if (n0 < 0 && n1 >= 0 && n2 >= 0) sets.push_back({t, n1, n2});
+  if (wide && n0 >= 0) {
+    // The diamond of the longest edge grown across the far triangle's other
+    // edges: the obtuse vertex then gains a neighbour.
+    const int32_t far = mesh.O[c];
+    const int32_t f1 = across(CornerMesh::next(far)), f2 = across(CornerMesh::prev(far));
+    if (f1 >= 0) sets.push_back({t, n0, f1});
+    if (f2 >= 0) sets.push_back({t, n0, f2});
+    if (f1 >= 0 && f2 >= 0) sets.push_back({t, n0, f1, f2});
+    if (f1 >= 0 && n1 >= 0) sets.push_back({t, n0, f1, n1});
+    if (f2 >= 0 && n2 >= 0) sets.push_back({t, n0, f2, n2});
+    if (f1 >= 0 && f2 >= 0 && n1 >= 0 && n2 >= 0) sets.push_back({t, n0, f1, f2, n1, n2});
+  }
   return sets;
 }
 
@@ -71,21 +93,21 @@ bool apply_operator(Operator op, OperatorContext& ctx, int32_t t, RandomStream& 
       return false;
     }
     case Operator::Ejection:
-      for (auto [u, v] : ejection_pairs(mesh, t, ctx.bounds.cos_max))
+      for (auto [u, v] : ejection_pairs(mesh, t, ctx.wide_voids))
         if (eject_edge(ctx, u, v, ctx.mode, rng)) return true;
       return false;
     case Operator::Injection:
-      for (const auto& faces : injection_face_sets(mesh, t, ctx.bounds.cos_max))
+      for (const auto& faces : injection_face_sets(mesh, t, ctx.wide_voids))
         if (inject_into(ctx, faces, ctx.mode, rng)) return true;
       return false;
     case Operator::AttractorEjection:
-      for (auto [u, v] : ejection_pairs(mesh, t, ctx.bounds.cos_max)) {
+      for (auto [u, v] : ejection_pairs(mesh, t, ctx.wide_voids)) {
         if (!mesh.face_alive(t)) return true;
         if (attractor_eject(ctx, t, u, v, rng)) return true;
       }
       return false;
     case Operator::RepellerInjection:
-      for (const auto& faces : injection_face_sets(mesh, t, ctx.bounds.cos_max))
+      for (const auto& faces : injection_face_sets(mesh, t, ctx.wide_voids))
         if (repeller_inject(ctx, t, faces, rng)) return true;
       return false;
   }

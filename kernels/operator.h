@@ -45,6 +45,7 @@ struct OperatorContext {
   AngleBounds bounds;
   SamplerOptions sampler;
   AcceptMode mode = AcceptMode::Strict;
+  bool wide_voids = false;  // also try the larger voids
   int64_t darts = 0;  // darts thrown, for statistics
 };
 
@@ -63,8 +64,9 @@ bool inject_into(OperatorContext& ctx, const std::vector<int32_t>& faces, Accept
 // The void-filling step shared by ejection and injection.
 bool resample_closed_void(OperatorContext& ctx, const VoidRegion& region, AcceptMode mode, RandomStream& rng);
 // The candidate voids of each operator for a bad triangle.
-std::vector<std::array<int32_t, 2>> ejection_pairs(const CornerMesh& mesh, int32_t t, double cos_max);
-std::vector<std::vector<int32_t>> injection_face_sets(const CornerMesh& mesh, int32_t t, double cos_max);
+// `wide` adds larger voids for triangles that resisted the small ones.
+std::vector<std::array<int32_t, 2>> ejection_pairs(const CornerMesh& mesh, int32_t t, bool wide);
+std::vector<std::vector<int32_t>> injection_face_sets(const CornerMesh& mesh, int32_t t, bool wide);
 // The triangle's corner with the largest angle.
 int32_t largest_angle_corner(const CornerMesh& mesh, int32_t t);
 

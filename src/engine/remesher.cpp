@@ -93,7 +93,15 @@ PassResult Remesher::run_pass(Operator op) {
   sampler.successes += boost;
   const bool relax = state_.effort >= options_.stuck_rounds_before_relaxing;
 
-  OperatorContext ctx{mesh_, *surface_, boundary_, bounds_, sampler, AcceptMode::Strict, 0};
+  // Stuck triangles sit on sharp features more often than not: allow the new
+  // triangles to turn further from the removed ones (never a flip).
+  AngleBounds bounds = bounds_;
+  if (state_.effort >= 3) {
+    bounds.fold_angle = 65.0;
+    bounds.crease_angle = 75.0;
+    bounds.finalize();
+  }
+  OperatorContext ctx{mesh_, *surface_, boundary_, bounds, sampler, AcceptMode::Strict, state_.effort >= 1, 0};
   const uint64_t pass_key = static_cast<uint64_t>(state_.operator_pass);
   std::size_t visited = 0;
   for (const auto& [c, t] : bad) {
@@ -147,7 +155,7 @@ RemeshReport Remesher::run(Schedule& schedule) {
       break;
     }
     if (state_.operator_pass % kOperatorCount == 0) {
-      state_.effort = state_.obtuse < obtuse_at_round_start ? 0 : state_.effort + 1;
+      state_.effort = state_.obtuse < obtuse_at_round_start ? std::max(0, state_.effort - 1) : state_.effort + 1;
       obtuse_at_round_start = state_.obtuse;
     }
   }
