@@ -6,5 +6,6 @@ namespace ninety::cli {
 int remesh_command(int argc, char** argv);
 int stats_command(int argc, char** argv);
 int gen_command(int argc, char** argv);
+int check_command(int argc, char** argv);
 
 }  // namespace ninety::cli

@@ -16,6 +16,7 @@ void usage(std::FILE* to) {
       "  remesh IN -o OUT [--max-angle DEG] [--min-angle DEG|auto] [--seed S] [--max-passes N]\n"
       "         [--time-limit SEC] [--report FILE.json] [--threads N] [--darts N] [--quiet]\n"
       "  stats IN [--json] [--max-angle DEG]\n"
+      "  check IN OUT [--max-angle DEG] [--min-angle DEG|auto] [--json]\n"
       "  gen KIND --size N -o OUT [--seed S] [--jitter A] [--input MESH]\n"
       "      KIND: sphere, torus, blobs, gyroid, subdivide, planar-holes, hemisphere, cylinder\n",
       to);
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
     if (command == "remesh") return ninety::cli::remesh_command(argc, argv);
     if (command == "stats") return ninety::cli::stats_command(argc, argv);
     if (command == "gen") return ninety::cli::gen_command(argc, argv);
+    if (command == "check") return ninety::cli::check_command(argc, argv);
     std::fprintf(stderr, "ninety: unknown command '%s'\n", command.c_str());
     usage(stderr);
     return 2;

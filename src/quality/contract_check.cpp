@@ -1,0 +1,153 @@
+// The quality-contract verifier (see contract_check.h).
+#include "quality/contract_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <unordered_set>
+
+#include "quality/angles.h"
+#include "quality/mesh_stats.h"
+#include "surface/surface_index.h"
+
+namespace ninety {
+
+namespace {
+
+void violate(ContractCheck& c, const std::string& what) {
+  c.ok = false;
+  if (c.violations.size() < 20) c.violations.push_back(what);
+}
+
+struct PositionHash {
+  std::size_t operator()(const Vec3& p) const {
+    std::size_t h = std::hash<double>()(p.x);
+    h ^= std::hash<double>()(p.y) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+    h ^= std::hash<double>()(p.z) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+    return h;
+  }
+};
+struct PositionEqual {
+  bool operator()(const Vec3& a, const Vec3& b) const { return a.x == b.x && a.y == b.y && a.z == b.z; }
+};
+
+Vec3 vertex_of(const FlatMesh& m, int32_t v) { return {m.x[v], m.y[v], m.z[v]}; }
+
+// Boundary vertices with their two boundary neighbours (prev -> v -> next).
+void boundary_turns(const FlatMesh& m, std::vector<int32_t>& vertex, std::vector<double>& turn_deg) {
+  SurfaceIndex index(m);
+  const auto& seg = index.boundary_segments();
+  std::vector<int32_t> next(m.num_vertices(), -1), prev(m.num_vertices(), -1);
+  for (std::size_t s = 0; s < seg.size() / 2; ++s) {
+    next[seg[2 * s]] = seg[2 * s + 1];
+    prev[seg[2 * s + 1]] = seg[2 * s];
+  }
+  for (std::size_t v = 0; v < m.num_vertices(); ++v) {
+    if (next[v] < 0 || prev[v] < 0) continue;
+    Vec3 p = vertex_of(m, static_cast<int32_t>(v));
+    Vec3 a = normalized(p - vertex_of(m, prev[v])), b = normalized(vertex_of(m, next[v]) - p);
+    vertex.push_back(static_cast<int32_t>(v));
+    turn_deg.push_back(std::acos(std::clamp(dot(a, b), -1.0, 1.0)) * 180.0 / 3.14159265358979323846);
+  }
+}
+
+}  // namespace
+
+ContractCheck check_contract(const FlatMesh& input, const FlatMesh& output, const ContractBounds& bounds) {
+  ContractCheck c;
+  const MeshStats in = compute_stats(input, bounds.max_angle), out = compute_stats(output, bounds.max_angle);
+  const double min_bound = bounds.min_angle >= 0 ? bounds.min_angle : in.min_angle;
+  char line[256];
+
+  for (std::size_t f = 0; f < output.num_faces(); ++f) {
+    const auto a = triangle_angles(output, f);
+    for (double x : a) {
+      c.max_angle = std::max(c.max_angle, x);
+      c.min_angle = std::min(c.min_angle, x);
+    }
+    const double mx = std::max({a[0], a[1], a[2]}), mn = std::min({a[0], a[1], a[2]});
+    if (mx > bounds.max_angle + bounds.angle_tolerance) {
+      if (++c.above_max <= 5) {
+        std::snprintf(line, sizeof line, "face %zu has an angle of %.12g degrees > %.12g", f, mx, bounds.max_angle);
+        violate(c, line);
+      }
+      c.ok = false;
+    }
+    if (mn < min_bound - bounds.angle_tolerance) {
+      if (++c.below_min <= 5) {
+        std::snprintf(line, sizeof line, "face %zu has an angle of %.12g degrees < %.12g", f, mn, min_bound);
+        violate(c, line);
+      }
+      c.ok = false;
+    }
+  }
+
+  SurfaceIndex surface(input);
+  const double diag = surface.bbox_diagonal();
+  for (std::size_t v = 0; v < output.num_vertices(); ++v) {
+    const double d = surface.closest_point(vertex_of(output, static_cast<int32_t>(v))).distance / diag;
+    c.max_distance = std::max(c.max_distance, d);
+  }
+  if (c.max_distance > bounds.distance_tolerance) {
+    std::snprintf(line, sizeof line, "a vertex lies %.3g bounding-box diagonals from the input surface",
+                  c.max_distance);
+    violate(c, line);
+  }
+
+  auto same = [&](const char* what, double a, double b) {
+    if (a != b) {
+      std::snprintf(line, sizeof line, "%s changed: %g in the input, %g in the output", what, a, b);
+      violate(c, line);
+    }
+  };
+  same("components", static_cast<double>(in.components), static_cast<double>(out.components));
+  same("genus", in.genus, out.genus);
+  same("boundary loops", static_cast<double>(in.boundary_loops), static_cast<double>(out.boundary_loops));
+  if (out.non_manifold_edges || out.non_manifold_vertices || out.inconsistent_edges)
+    violate(c, "the output is not an oriented manifold");
+  if (out.isolated_vertices) violate(c, "the output has isolated vertices");
+
+  // Boundary: output boundary vertices on the input boundary; input corners kept.
+  if (in.boundary_edges > 0) {
+    std::vector<int32_t> verts;
+    std::vector<double> turns;
+    boundary_turns(output, verts, turns);
+    for (int32_t v : verts)
+      c.max_boundary_distance =
+          std::max(c.max_boundary_distance, surface.distance_to_boundary(vertex_of(output, v)) / diag);
+    if (c.max_boundary_distance > bounds.distance_tolerance) {
+      std::snprintf(line, sizeof line, "a boundary vertex lies %.3g diagonals from the input boundary",
+                    c.max_boundary_distance);
+      violate(c, line);
+    }
+    std::unordered_set<Vec3, PositionHash, PositionEqual> kept;
+    for (std::size_t v = 0; v < output.num_vertices(); ++v) kept.insert(vertex_of(output, static_cast<int32_t>(v)));
+    std::vector<int32_t> in_verts;
+    std::vector<double> in_turns;
+    boundary_turns(input, in_verts, in_turns);
+    for (std::size_t i = 0; i < in_verts.size(); ++i)
+      if (in_turns[i] > bounds.corner_angle && !kept.count(vertex_of(input, in_verts[i]))) ++c.corners_missing;
+    if (c.corners_missing) {
+      std::snprintf(line, sizeof line, "%lld boundary corners of the input moved",
+                    static_cast<long long>(c.corners_missing));
+      violate(c, line);
+    }
+  }
+  c.vertex_ratio = static_cast<double>(output.num_vertices()) / static_cast<double>(input.num_vertices());
+  return c;
+}
+
+nlohmann::json contract_to_json(const ContractCheck& c) {
+  return {{"ok", c.ok},
+          {"violations", c.violations},
+          {"max_angle", c.max_angle},
+          {"min_angle", c.min_angle},
+          {"faces_above_max_angle", c.above_max},
+          {"faces_below_min_angle", c.below_min},
+          {"max_distance_to_input", c.max_distance},
+          {"max_boundary_distance", c.max_boundary_distance},
+          {"boundary_corners_missing", c.corners_missing},
+          {"vertex_ratio", c.vertex_ratio}};
+}
+
+}  // namespace ninety

@@ -1,0 +1,40 @@
+// check_contract: verifies, on meshes as read back from files, the quality
+// contract of a run (DESIGN.md): every angle within [min_angle, max_angle]
+// (tolerance 1e-9 degrees), every output vertex within 1e-6 of the input's
+// bounding-box diagonal from the input surface, the same topology class
+// (components, genus, boundary loops, manifold, oriented), output boundary
+// vertices on the input boundary and the input's boundary corners kept.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mesh/flat_mesh.h"
+
+namespace ninety {
+
+struct ContractCheck {
+  bool ok = true;
+  std::vector<std::string> violations;  // one line each, the first few of a kind
+  double max_angle = 0, min_angle = 180;
+  int64_t above_max = 0, below_min = 0;
+  double max_distance = 0;           // to the input surface, relative to its bbox diagonal
+  double max_boundary_distance = 0;  // of output boundary vertices to the input boundary, relative
+  int64_t corners_missing = 0;
+  double vertex_ratio = 1;  // output / input vertices
+};
+
+struct ContractBounds {
+  double max_angle = 90.0;
+  double min_angle = -1.0;  // negative: the input's own minimum angle
+  double angle_tolerance = 1e-9;
+  double distance_tolerance = 1e-6;  // relative to the bbox diagonal
+  double corner_angle = 30.0;        // boundary turning angle that makes a corner
+};
+
+ContractCheck check_contract(const FlatMesh& input, const FlatMesh& output, const ContractBounds& bounds = {});
+nlohmann::json contract_to_json(const ContractCheck& check);
+
+}  // namespace ninety
