@@ -3,17 +3,24 @@
 // zero-area face, and the same arrays for the same seed. The checks are local
 // helpers on purpose (independent of src/quality).
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include <catch2/catch.hpp>
 
+#include "generate/delaunay_2d.h"
 #include "generate/implicit_shapes.h"
+#include "generate/jitter.h"
 #include "generate/marching_cubes.h"
+#include "generate/open_surfaces.h"
 #include "generate/rng.h"
+#include "generate/subdivide.h"
 
 using ninety::FlatMesh;
 namespace gen = ninety::generate;
@@ -350,4 +357,259 @@ TEST_CASE("generate: shape_by_triangle_count lands near the target", "[generate]
   }
   CHECK(gen::shape_from_name("gyroid_ball") == gen::Shape::GyroidBall);
   CHECK_FALSE(gen::shape_from_name("cube").has_value());
+}
+
+// ---------------------------------------------------------------------------
+// Delaunay, subdivision, jitter
+
+namespace {
+
+double face_cross_z(const FlatMesh& m, std::size_t f) {
+  const int32_t a = m.faces[3 * f], b = m.faces[3 * f + 1], c = m.faces[3 * f + 2];
+  return (m.x[b] - m.x[a]) * (m.y[c] - m.y[a]) - (m.y[b] - m.y[a]) * (m.x[c] - m.x[a]);
+}
+
+std::array<double, 3> face_normal(const FlatMesh& m, std::size_t f) {
+  const int32_t a = m.faces[3 * f], b = m.faces[3 * f + 1], c = m.faces[3 * f + 2];
+  const double ux = m.x[b] - m.x[a], uy = m.y[b] - m.y[a], uz = m.z[b] - m.z[a];
+  const double vx = m.x[c] - m.x[a], vy = m.y[c] - m.y[a], vz = m.z[c] - m.z[a];
+  return {uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
+}
+
+std::array<double, 3> face_centroid(const FlatMesh& m, std::size_t f) {
+  std::array<double, 3> c{0, 0, 0};
+  for (int k = 0; k < 3; ++k) {
+    const int32_t v = m.faces[3 * f + k];
+    c[0] += m.x[v] / 3;
+    c[1] += m.y[v] / 3;
+    c[2] += m.z[v] / 3;
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("generate: delaunay_2d triangulates the hull with empty circumcircles", "[generate]") {
+  gen::Rng rng(99);
+  std::vector<double> x, y;
+  for (int i = 0; i < 400; ++i) {
+    x.push_back(rng.u01());
+    y.push_back(rng.u01());
+  }
+  // Plus an exact lattice: many cocircular quadruples and collinear rows.
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j) {
+      x.push_back(2.0 + i * 0.1);
+      y.push_back(j * 0.1);
+    }
+  const std::vector<int32_t> t = gen::delaunay_2d(x, y);
+  FlatMesh m;
+  for (std::size_t i = 0; i < x.size(); ++i) m.add_vertex(x[i], y[i], 0.0);
+  m.faces = t;
+  require_manifold(m, false);
+  CHECK(topology(m).euler == 1);
+  CHECK(topology(m).boundary_loops == 1);
+  double area = 0.0;
+  for (std::size_t f = 0; f < m.num_faces(); ++f) {
+    CHECK(face_cross_z(m, f) > 0.0);
+    area += 0.5 * face_cross_z(m, f);
+  }
+  CHECK(area > 1.0);  // covers both clouds and the gap between them
+  // Empty circumcircles (random part only: lattice quadruples are cocircular).
+  std::size_t violations = 0;
+  for (std::size_t f = 0; f < m.num_faces(); ++f) {
+    const int32_t a = t[3 * f], b = t[3 * f + 1], c = t[3 * f + 2];
+    if (a >= 400 || b >= 400 || c >= 400) continue;
+    for (int32_t d = 0; d < 400; ++d) {
+      if (d == a || d == b || d == c) continue;
+      const double adx = x[a] - x[d], ady = y[a] - y[d], bdx = x[b] - x[d], bdy = y[b] - y[d];
+      const double cdx = x[c] - x[d], cdy = y[c] - y[d];
+      const double det = (adx * adx + ady * ady) * (bdx * cdy - cdx * bdy) +
+                         (bdx * bdx + bdy * bdy) * (cdx * ady - adx * cdy) +
+                         (cdx * cdx + cdy * cdy) * (adx * bdy - bdx * ady);
+      violations += det > 1e-12 ? 1 : 0;
+    }
+  }
+  CHECK(violations == 0);
+}
+
+TEST_CASE("generate: subdivide_midpoint splits every face in four and keeps topology", "[generate]") {
+  const FlatMesh closed = gen::isosurface(gen::Shape::Torus, 20, 1);
+  const FlatMesh open = gen::open_cylinder(12, 5, 3);
+  for (const FlatMesh* in : {&closed, &open}) {
+    const TopologyReport before = topology(*in);
+    const FlatMesh once = gen::subdivide_midpoint(*in, 1);
+    const FlatMesh twice = gen::subdivide_midpoint(*in, 2);
+    CHECK(once.num_faces() == 4 * in->num_faces());
+    CHECK(once.num_vertices() == in->num_vertices() + before.edges);
+    CHECK(twice.num_faces() == 16 * in->num_faces());
+    require_manifold(twice, before.boundary_edges == 0);
+    const TopologyReport after = topology(twice);
+    CHECK(after.euler == before.euler);
+    CHECK(after.boundary_loops == before.boundary_loops);
+    CHECK(after.boundary_edges == 4 * before.boundary_edges);
+    CHECK(geometry(twice).signed_volume == Approx(geometry(*in).signed_volume).epsilon(1e-9));
+    CHECK(identical(gen::subdivide_midpoint(*in, 0), *in));
+  }
+  CHECK_THROWS_AS(gen::subdivide_midpoint(closed, -1), std::invalid_argument);
+}
+
+TEST_CASE("generate: jitter_vertices moves vertices without flipping or degenerating faces", "[generate]") {
+  SECTION("closed marching-cubes mesh") {
+    const FlatMesh base = gen::isosurface(gen::Shape::Sphere, 40, 2);
+    FlatMesh m = base;
+    gen::jitter_vertices(m, 0.35, 17);
+    CHECK(m.faces == base.faces);
+    std::size_t moved = 0;
+    for (std::size_t v = 0; v < m.num_vertices(); ++v) moved += (m.x[v] != base.x[v] || m.y[v] != base.y[v]) ? 1 : 0;
+    CHECK(moved > m.num_vertices() / 2);
+    for (std::size_t f = 0; f < m.num_faces(); ++f) {
+      const auto a = face_normal(base, f), b = face_normal(m, f);
+      REQUIRE(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] > 0.0);
+    }
+    const Geometry g = geometry(m);
+    CHECK(g.min_area > 1e-12 * g.mean_edge * g.mean_edge);
+    CHECK(g.signed_volume == Approx(geometry(base).signed_volume).epsilon(0.01));
+    FlatMesh again = base;
+    gen::jitter_vertices(again, 0.35, 17);
+    CHECK(identical(m, again));
+  }
+  SECTION("planar mesh keeps its boundary and its plane") {
+    const FlatMesh base = gen::planar_polygon_with_holes(0.05, 4);
+    FlatMesh m = base;
+    gen::jitter_vertices(m, 0.4, 5);
+    const TopologyReport t = topology(base);
+    (void)t;
+    // Boundary vertices: those on a boundary edge.
+    std::vector<uint64_t> directed;
+    for (std::size_t f = 0; f < base.num_faces(); ++f)
+      for (int k = 0; k < 3; ++k) directed.push_back(key(base.faces[3 * f + k], base.faces[3 * f + (k + 1) % 3]));
+    std::sort(directed.begin(), directed.end());
+    std::size_t boundary = 0, interior_moved = 0, interior = 0;
+    std::vector<uint8_t> on_boundary(base.num_vertices(), 0);
+    for (uint64_t d : directed) {
+      const auto a = static_cast<int32_t>(d >> 32), b = static_cast<int32_t>(d & 0xffffffffu);
+      if (!std::binary_search(directed.begin(), directed.end(), key(b, a))) on_boundary[a] = on_boundary[b] = 1;
+    }
+    for (std::size_t v = 0; v < m.num_vertices(); ++v) {
+      CHECK(m.z[v] == 0.0);
+      if (on_boundary[v]) {
+        ++boundary;
+        CHECK((m.x[v] == base.x[v] && m.y[v] == base.y[v]));
+      } else {
+        ++interior;
+        interior_moved += (m.x[v] != base.x[v]) ? 1 : 0;
+      }
+    }
+    CHECK(boundary > 0);
+    CHECK(interior_moved > interior * 3 / 4);
+    for (std::size_t f = 0; f < m.num_faces(); ++f) REQUIRE(face_cross_z(m, f) > 0.0);
+    CHECK(geometry(m).obtuse_fraction > geometry(base).obtuse_fraction);
+  }
+  CHECK_THROWS_AS([] {
+    FlatMesh m = gen::open_cylinder(5, 2, 1);
+    gen::jitter_vertices(m, -1.0, 1);
+  }(), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------
+// Open surfaces
+
+TEST_CASE("generate: planar polygon with holes is a +z manifold with three boundary loops", "[generate]") {
+  for (double h : {0.1, 0.04, 0.013}) {
+    for (uint64_t seed : {1u, 2u}) {
+      INFO("target_edge " << h << " seed " << seed);
+      const FlatMesh m = gen::planar_polygon_with_holes(h, seed);
+      require_manifold(m, false);
+      const TopologyReport t = topology(m);
+      CHECK(t.boundary_loops == 3);
+      CHECK(t.euler == 1 - 2);
+      const double expected = 4.7 / (h * h);
+      CHECK(static_cast<double>(m.num_faces()) > 0.6 * expected);
+      CHECK(static_cast<double>(m.num_faces()) < 1.4 * expected);
+      double area = 0.0;
+      bool all_up = true;
+      for (std::size_t f = 0; f < m.num_faces(); ++f) {
+        all_up = all_up && face_cross_z(m, f) > 1e-12 * h * h;
+        area += 0.5 * face_cross_z(m, f);
+      }
+      CHECK(all_up);
+      CHECK(area == Approx(2.187 - 0.09 - 0.0609).epsilon(0.01));
+      for (double z : m.z) REQUIRE(z == 0.0);
+      const Geometry g = geometry(m);
+      CHECK(g.mean_edge == Approx(h).epsilon(0.3));
+      if (h < 0.02)
+        std::printf("planar domain h %.3f: %zu triangles, obtuse %.1f%%, min angle %.2f deg\n", h, m.num_faces(),
+                    100.0 * g.obtuse_fraction, g.min_angle_deg);
+    }
+  }
+  CHECK(identical(gen::planar_polygon_with_holes(0.03, 9), gen::planar_polygon_with_holes(0.03, 9)));
+  CHECK_FALSE(identical(gen::planar_polygon_with_holes(0.03, 9), gen::planar_polygon_with_holes(0.03, 10)));
+  CHECK_THROWS_AS(gen::planar_polygon_with_holes(0.5, 1), std::invalid_argument);
+}
+
+TEST_CASE("generate: hemisphere is an outward disk on the unit sphere", "[generate]") {
+  for (int n : {1, 2, 7, 40}) {
+    INFO("resolution " << n);
+    const FlatMesh m = gen::hemisphere(n, 3);
+    CHECK(m.num_faces() == static_cast<std::size_t>(4 * n * n));
+    require_manifold(m, false);
+    const TopologyReport t = topology(m);
+    CHECK(t.boundary_loops == 1);
+    CHECK(t.euler == 1);
+    for (std::size_t v = 0; v < m.num_vertices(); ++v) {
+      REQUIRE(std::sqrt(m.x[v] * m.x[v] + m.y[v] * m.y[v] + m.z[v] * m.z[v]) == Approx(1.0).epsilon(1e-12));
+      REQUIRE(m.z[v] >= 0.0);
+    }
+    for (std::size_t f = 0; f < m.num_faces(); ++f) {
+      const auto nrm = face_normal(m, f), c = face_centroid(m, f);
+      REQUIRE(nrm[0] * c[0] + nrm[1] * c[1] + nrm[2] * c[2] > 0.0);
+    }
+    const Geometry g = geometry(m);
+    CHECK(g.min_area > 1e-12 * g.mean_edge * g.mean_edge);
+    if (n == 40) {
+      CHECK(g.obtuse_fraction > 0.2);
+      std::printf("hemisphere n %d: %zu triangles, obtuse %.1f%%, min angle %.2f deg\n", n, m.num_faces(),
+                  100.0 * g.obtuse_fraction, g.min_angle_deg);
+    }
+  }
+  CHECK(identical(gen::hemisphere(9, 4), gen::hemisphere(9, 4)));
+  CHECK_FALSE(identical(gen::hemisphere(9, 4), gen::hemisphere(9, 5)));
+}
+
+TEST_CASE("generate: open cylinder is an outward annulus", "[generate]") {
+  for (auto [around, along] : {std::pair<int, int>{3, 1}, {4, 3}, {64, 30}}) {
+    INFO(around << " x " << along);
+    const FlatMesh m = gen::open_cylinder(around, along, 8);
+    CHECK(m.num_faces() == static_cast<std::size_t>(2 * around * along));
+    CHECK(m.num_vertices() == static_cast<std::size_t>(around * (along + 1)));
+    require_manifold(m, false);
+    const TopologyReport t = topology(m);
+    CHECK(t.boundary_loops == 2);
+    CHECK(t.euler == 0);
+    for (std::size_t f = 0; f < m.num_faces(); ++f) {
+      const auto nrm = face_normal(m, f), c = face_centroid(m, f);
+      REQUIRE(nrm[0] * c[0] + nrm[1] * c[1] > 0.0);
+    }
+    const Geometry g = geometry(m);
+    CHECK(g.min_area > 1e-12 * g.mean_edge * g.mean_edge);
+    if (around == 64) {
+      CHECK(g.obtuse_fraction > 0.2);
+      std::printf("cylinder %dx%d: %zu triangles, obtuse %.1f%%, min angle %.2f deg\n", around, along,
+                  m.num_faces(), 100.0 * g.obtuse_fraction, g.min_angle_deg);
+    }
+  }
+  CHECK(identical(gen::open_cylinder(20, 7, 1), gen::open_cylinder(20, 7, 1)));
+  CHECK_FALSE(identical(gen::open_cylinder(20, 7, 1), gen::open_cylinder(20, 7, 2)));
+  CHECK_THROWS_AS(gen::open_cylinder(2, 5, 1), std::invalid_argument);
+}
+
+// Not run by default (hidden tag): `ninety_tests "[.perf]"`.
+TEST_CASE("generate: marching cubes throughput at about a million triangles", "[.perf]") {
+  const auto t0 = std::chrono::steady_clock::now();
+  const FlatMesh m = gen::isosurface(gen::Shape::Sphere, 390, 1);
+  const auto t1 = std::chrono::steady_clock::now();
+  const double s = std::chrono::duration<double>(t1 - t0).count();
+  std::printf("marching cubes sphere res 390: %zu triangles in %.3f s\n", m.num_faces(), s);
+  CHECK(m.num_faces() > 900000);
 }
