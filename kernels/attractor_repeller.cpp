@@ -1,8 +1,9 @@
 // Attractor ejection and repeller injection: before the ejection (injection)
 // resample, the void's ring vertices are pulled toward (pushed away from) the
 // void's centre, closing a void too wide for a sample (opening one too
-// tight). Each pull is itself a relocation that makes nothing worse, so the
-// mesh keeps the quality contract whether or not the final resample succeeds.
+// tight). Each pull is itself a relocation that makes nothing worse; when the
+// final resample fails the pulls are undone, so a failed operator leaves the
+// mesh exactly as it was.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -19,9 +20,25 @@ bool still_bad(const CornerMesh& mesh, int32_t t, double cos_max) {
                          position(mesh, mesh.V[3 * t + 2]), cos_max);
 }
 
-// Moves each ring vertex toward (`toward` > 0) or away from the centre, as
-// far as a non-worsening relocation allows, aiming at `reach` of the distance.
-void move_ring(OperatorContext& ctx, const VoidRegion& region, double toward, RandomStream& rng) {
+struct SavedPosition {
+  int32_t vertex;
+  Vec3 position;
+};
+
+void restore(CornerMesh& mesh, const std::vector<SavedPosition>& saved) {
+  for (auto it = saved.rbegin(); it != saved.rend(); ++it) {
+    mesh.x[it->vertex] = it->position.x;
+    mesh.y[it->vertex] = it->position.y;
+    mesh.z[it->vertex] = it->position.z;
+  }
+}
+
+// Moves each interior ring vertex toward (`toward` > 0) or away from the
+// centre by a non-worsening relocation, aiming at `toward` of the distance;
+// returns the old positions of the vertices that moved.
+std::vector<SavedPosition> move_ring(OperatorContext& ctx, const VoidRegion& region, double toward,
+                                     RandomStream& rng) {
+  std::vector<SavedPosition> saved;
   CornerMesh& mesh = ctx.mesh;
   Vec3 center;
   for (int32_t b : region.ring) center = center + position(mesh, b);
@@ -36,8 +53,9 @@ void move_ring(OperatorContext& ctx, const VoidRegion& region, double toward, Ra
       if (toward > 0 ? d >= old_d : d <= old_d) return -std::numeric_limits<double>::infinity();
       return -norm(p - target);
     };
-    relocate_vertex(ctx, b, AcceptMode::NonWorsening, rng, prefer);
+    if (relocate_vertex(ctx, b, AcceptMode::NonWorsening, rng, prefer)) saved.push_back({b, pb});
   }
+  return saved;
 }
 
 }  // namespace
@@ -52,18 +70,24 @@ bool attractor_eject(OperatorContext& ctx, int32_t t, int32_t u, int32_t v, Rand
     if (std::find(faces.begin(), faces.end(), f) == faces.end()) faces.push_back(f);
   VoidRegion region;
   if (!build_closed_void(mesh, faces, region) || region.interior.size() != 2) return false;
-  move_ring(ctx, region, 0.5, rng);
+  const auto saved = move_ring(ctx, region, 0.5, rng);
+  if (saved.empty()) return false;
   if (!still_bad(mesh, t, ctx.bounds.cos_max)) return true;
-  return eject_edge(ctx, u, v, ctx.mode, rng);
+  if (eject_edge(ctx, u, v, ctx.mode, rng)) return true;
+  restore(mesh, saved);
+  return false;
 }
 
 bool repeller_inject(OperatorContext& ctx, int32_t t, const std::vector<int32_t>& faces, RandomStream& rng) {
   CornerMesh& mesh = ctx.mesh;
   VoidRegion region;
   if (!build_closed_void(mesh, faces, region) || !region.interior.empty()) return false;
-  move_ring(ctx, region, -0.3, rng);
+  const auto saved = move_ring(ctx, region, -0.3, rng);
+  if (saved.empty()) return false;
   if (!still_bad(mesh, t, ctx.bounds.cos_max)) return true;
-  return inject_into(ctx, faces, ctx.mode, rng);
+  if (inject_into(ctx, faces, ctx.mode, rng)) return true;
+  restore(mesh, saved);
+  return false;
 }
 
 }  // namespace ninety

@@ -12,11 +12,13 @@ constexpr double kDegree = 3.14159265358979323846 / 180.0;
 constexpr double kReject = -std::numeric_limits<double>::infinity();
 }  // namespace
 
+double cos_degrees(double degrees) { return degrees == 90.0 ? 0.0 : std::cos(degrees * kDegree); }
+
 void AngleBounds::finalize() {
-  cos_max = std::cos((max_angle - margin) * kDegree);
-  cos_min = std::cos((min_angle + margin) * kDegree);
-  cos_fold = std::cos(fold_angle * kDegree);
-  cos_crease = std::cos(crease_angle * kDegree);
+  cos_max = cos_degrees(max_angle - margin);
+  cos_min = cos_degrees(min_angle + margin);
+  cos_fold = cos_degrees(fold_angle);
+  cos_crease = cos_degrees(crease_angle);
 }
 
 void triangle_angles(Vec3 a, Vec3 b, Vec3 c, double out[3]) {
@@ -73,7 +75,7 @@ FanConstraints::FanConstraints(const CornerMesh& mesh, const VoidRegion& region,
     triangle_angles(p[0], p[1], p[2], ang);
     double mx = std::max({ang[0], ang[1], ang[2]});
     old_max_angle_ = std::max(old_max_angle_, mx);
-    if (is_bad_triangle(p[0], p[1], p[2], std::cos(bounds_.max_angle * kDegree))) ++old_obtuse_;
+    if (is_bad_triangle(p[0], p[1], p[2], cos_degrees(bounds_.max_angle))) ++old_obtuse_;
   }
 }
 

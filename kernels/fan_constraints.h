@@ -37,6 +37,8 @@ enum class AcceptMode {
   Improving,     // NonWorsening and strictly fewer obtuse triangles
 };
 
+// cos of an angle in degrees, exactly 0 at 90 (so a right angle is not obtuse).
+double cos_degrees(double degrees);
 // A triangle's angles in degrees, robust (atan2 of |cross| and dot).
 void triangle_angles(Vec3 a, Vec3 b, Vec3 c, double out[3]);
 // True when some angle of (a, b, c) exceeds max_angle (exact cosine test).

@@ -33,7 +33,7 @@ QualitySummary summarize(const CornerMesh& mesh, double max_angle) {
   s.faces = mesh.live_faces();
   s.min_angle = 180;
   s.max_angle = 0;
-  const double cos_max = std::cos(max_angle * kDegree);
+  const double cos_max = cos_degrees(max_angle);
   for (int32_t t = 0; t < mesh.face_slots(); ++t) {
     if (!mesh.face_alive(t)) continue;
     Vec3 a = corner_position(mesh, 3 * t), b = corner_position(mesh, 3 * t + 1), c = corner_position(mesh, 3 * t + 2);
@@ -63,7 +63,7 @@ Remesher::Remesher(const FlatMesh& input, const RemeshOptions& options)
 int64_t Remesher::count_bad() const {
   int64_t n = 0;
   for (int32_t t = 0; t < mesh_.face_slots(); ++t)
-    if (mesh_.face_alive(t) && smallest_cosine(mesh_, t) < std::cos(bounds_.max_angle * kDegree)) ++n;
+    if (mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_degrees(bounds_.max_angle)) ++n;
   return n;
 }
 
@@ -74,7 +74,7 @@ bool Remesher::out_of_time() const {
 PassResult Remesher::run_pass(Operator op) {
   PassResult result;
   result.op = op;
-  const double cos_bad = std::cos(bounds_.max_angle * kDegree);
+  const double cos_bad = cos_degrees(bounds_.max_angle);
   // Worst first; ties by slot, so the order is the same on every run.
   std::vector<std::pair<double, int32_t>> bad;
   for (int32_t t = 0; t < mesh_.face_slots(); ++t) {

@@ -1,0 +1,205 @@
+// Each operator on hand-made configurations: it succeeds where a good sample
+// exists, keeps the corner table valid and the new triangles inside the
+// bounds, and where no sample can exist it fails leaving the mesh
+// bit-identical.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <memory>
+
+#include "kernels/operator.h"
+#include "mesh/corner_mesh_integrity.h"
+#include "test_support.h"
+
+using namespace ninety;
+
+namespace {
+
+// A planar configuration that is also its own input surface.
+struct Bench {
+  FlatMesh flat;
+  std::unique_ptr<SurfaceIndex> surface;
+  CornerMesh mesh;
+  BoundaryTrack track;
+  AngleBounds bounds;
+  explicit Bench(FlatMesh f, double min_angle = 0.0) : flat(std::move(f)), surface(new SurfaceIndex(flat)) {
+    mesh = CornerMesh::from_flat(flat);
+    track.init(mesh, *surface);
+    bounds.max_angle = 90;
+    bounds.min_angle = min_angle;
+    bounds.finalize();
+  }
+  OperatorContext context() { return OperatorContext{mesh, *surface, track, bounds, SamplerOptions{}}; }
+};
+
+int64_t bad_count(const CornerMesh& m, double cos_max) {
+  int64_t n = 0;
+  for (int32_t t = 0; t < m.face_slots(); ++t)
+    if (m.face_alive(t) && is_bad_triangle(position(m, m.V[3 * t]), position(m, m.V[3 * t + 1]),
+                                           position(m, m.V[3 * t + 2]), cos_max))
+      ++n;
+  return n;
+}
+
+// Square grid whose centre vertex (index 4) has exactly four neighbours, all
+// at right angles: no position of it can make four apex angles below 90.
+FlatMesh four_valent_centre() {
+  FlatMesh m;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) m.add_vertex(i, j, 0);
+  // Cells split by the diagonal that avoids the centre.
+  m.add_face(0, 1, 3);
+  m.add_face(1, 4, 3);
+  m.add_face(1, 2, 5);
+  m.add_face(1, 5, 4);
+  m.add_face(3, 4, 7);
+  m.add_face(3, 7, 6);
+  m.add_face(4, 5, 7);
+  m.add_face(5, 8, 7);
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("operators: relocation moves a displaced vertex back to good triangles", "[operators]") {
+  FlatMesh f = test::triangle_lattice(7, 7);
+  const int32_t v = 3 * 7 + 3;
+  f.x[v] += 0.42;
+  f.y[v] += 0.12;
+  Bench b(f);
+  const int64_t before = bad_count(b.mesh, b.bounds.cos_max);
+  REQUIRE(before > 0);
+  auto ctx = b.context();
+  RandomStream rng(1, 0);
+  REQUIRE(relocate_vertex(ctx, v, AcceptMode::Strict, rng));
+  CHECK(check_corner_mesh(b.mesh).empty());
+  CHECK(bad_count(b.mesh, b.bounds.cos_max) == 0);
+  CHECK(b.mesh.z[v] == 0.0);  // on the input surface
+  CHECK(b.mesh.live_vertices() == static_cast<int32_t>(f.num_vertices()));
+}
+
+TEST_CASE("operators: relocation of a right-angled 4-valent vertex fails and changes nothing", "[operators]") {
+  Bench b(four_valent_centre());
+  test::Snapshot before(b.mesh);
+  auto ctx = b.context();
+  RandomStream rng(1, 0);
+  CHECK_FALSE(relocate_vertex(ctx, 4, AcceptMode::Strict, rng));
+  CHECK(before.same_as(b.mesh));
+  CHECK(ctx.darts > 0);  // it did try
+}
+
+TEST_CASE("operators: ejection merges two vertices into one", "[operators]") {
+  // Two interior vertices u (8) and w (9) inside an octagon that one vertex
+  // near the centre can fan into eight acute triangles. (In a regular
+  // lattice ejection cannot succeed: the common neighbours turn flat.)
+  FlatMesh f;
+  const double ring[8][2] = {{0, 1.2}, {-1.3, 0.9}, {-1.6, 0}, {-1.3, -0.9}, {0, -1.2}, {1.3, -0.9}, {1.6, 0}, {1.3, 0.9}};
+  for (const auto& p : ring) f.add_vertex(p[0], p[1], 0);
+  f.add_vertex(-0.5, 0, 0);
+  f.add_vertex(0.5, 0, 0);
+  for (int i = 0; i < 4; ++i) f.add_face(8, i, i + 1);
+  f.add_face(8, 4, 9);
+  f.add_face(8, 9, 0);
+  for (int i = 4; i < 7; ++i) f.add_face(9, i, i + 1);
+  f.add_face(9, 7, 0);
+  Bench b(f);
+  const int32_t u = 8, w = 9;
+  auto ctx = b.context();
+  RandomStream rng(2, 0);
+  const int32_t faces = b.mesh.live_faces(), verts = b.mesh.live_vertices();
+  REQUIRE(eject_edge(ctx, u, w, AcceptMode::Strict, rng));
+  CHECK(b.mesh.live_faces() == faces - 2);
+  CHECK(b.mesh.live_vertices() == verts - 1);
+  CHECK(check_corner_mesh(b.mesh).empty());
+  CHECK(bad_count(b.mesh, b.bounds.cos_max) == 0);
+}
+
+TEST_CASE("operators: ejection refuses a boundary vertex and changes nothing", "[operators]") {
+  Bench b(test::triangle_lattice(5, 5));
+  test::Snapshot before(b.mesh);
+  auto ctx = b.context();
+  RandomStream rng(2, 0);
+  CHECK_FALSE(eject_edge(ctx, 0, 1, AcceptMode::Strict, rng));
+  CHECK(before.same_as(b.mesh));
+}
+
+TEST_CASE("operators: injection splits an obtuse triangle with its neighbours", "[operators]") {
+  // A regular pentagon fanned from P0: t = (P0, P1, P2) has 108 degrees at
+  // P1. Injecting one vertex near the centre makes five acute triangles.
+  FlatMesh f;
+  for (int i = 0; i < 5; ++i) f.add_vertex(std::cos(2 * M_PI * i / 5), std::sin(2 * M_PI * i / 5), 0);
+  f.add_face(0, 1, 2);
+  f.add_face(0, 2, 3);
+  f.add_face(0, 3, 4);
+  Bench b(f);
+  REQUIRE(bad_count(b.mesh, b.bounds.cos_max) == 2);
+  auto ctx = b.context();
+  RandomStream rng(3, 0);
+  bool injected = false;
+  for (const auto& faces : injection_face_sets(b.mesh, 0, true)) {
+    test::Snapshot before(b.mesh);
+    if (inject_into(ctx, faces, AcceptMode::Strict, rng)) {
+      injected = true;
+      break;
+    }
+    CHECK(before.same_as(b.mesh));  // each failed void left the mesh as it was
+  }
+  REQUIRE(injected);
+  CHECK(b.mesh.live_vertices() == 6);
+  CHECK(b.mesh.live_faces() == 5);
+  CHECK(bad_count(b.mesh, b.bounds.cos_max) == 0);
+  CHECK(check_corner_mesh(b.mesh).empty());
+}
+
+TEST_CASE("operators: injection into a flat trapezoid fails and changes nothing", "[operators]") {
+  // Three lattice triangles in a row: the middle ring vertex has a straight
+  // angle, which two new triangles cannot share with both below 90.
+  FlatMesh f;
+  const double h = std::sqrt(3.0) / 2;
+  f.add_vertex(0, 0, 0);
+  f.add_vertex(1, 0, 0);
+  f.add_vertex(2, 0, 0);
+  f.add_vertex(0.5, h, 0);
+  f.add_vertex(1.5, h, 0);
+  f.add_face(0, 1, 3);
+  f.add_face(1, 4, 3);
+  f.add_face(1, 2, 4);
+  Bench b(f);
+  test::Snapshot before(b.mesh);
+  auto ctx = b.context();
+  RandomStream rng(4, 0);
+  CHECK_FALSE(inject_into(ctx, {0, 1, 2}, AcceptMode::Strict, rng));
+  CHECK(before.same_as(b.mesh));
+}
+
+TEST_CASE("operators: attractor ejection and repeller injection leave a failed attempt untouched",
+          "[operators]") {
+  Bench b(four_valent_centre());
+  auto ctx = b.context();
+  for (Operator op : {Operator::AttractorEjection, Operator::RepellerInjection}) {
+    for (int32_t t = 0; t < b.mesh.face_slots(); ++t) {
+      test::Snapshot before(b.mesh);
+      RandomStream rng(5, static_cast<uint64_t>(t));
+      if (!apply_operator(op, ctx, t, rng)) CHECK(before.same_as(b.mesh));
+      CHECK(check_corner_mesh(b.mesh).empty());
+    }
+  }
+}
+
+TEST_CASE("operators: a boundary vertex slides along the boundary, corners stay", "[operators]") {
+  // A strip whose bottom boundary vertex 2 is pushed sideways: sliding it
+  // back along the straight bottom edge repairs its triangles.
+  FlatMesh f = test::triangle_lattice(3, 6);
+  f.x[2] += 0.6;
+  Bench b(f);
+  REQUIRE(bad_count(b.mesh, b.bounds.cos_max) > 0);
+  auto ctx = b.context();
+  RandomStream rng(6, 0);
+  REQUIRE(relocate_vertex(ctx, 2, AcceptMode::Strict, rng));
+  CHECK(b.mesh.y[2] == 0.0);  // still on the bottom boundary line
+  CHECK(b.mesh.x[2] > 1.0);
+  CHECK(b.mesh.x[2] < 3.0);
+  // A corner of the strip never moves.
+  test::Snapshot before(b.mesh);
+  CHECK_FALSE(relocate_vertex(ctx, 0, AcceptMode::Strict, rng));
+  CHECK(before.same_as(b.mesh));
+}

@@ -1,0 +1,170 @@
+// Unit tests of the geometric predicates: angles, the fan constraints (the
+// diametral-sphere and slab primitives), exclusion of whole sub-triangles,
+// closest points, and the counter-based random stream.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "kernels/fan_constraints.h"
+#include "kernels/random_stream.h"
+#include "kernels/void_region.h"
+#include "surface/surface_index.h"
+#include "test_support.h"
+
+using namespace ninety;
+
+namespace {
+// A regular n-gon fan around the origin in the plane z = 0.
+FlatMesh regular_fan(int n, double radius = 1.0) {
+  FlatMesh m;
+  m.add_vertex(0, 0, 0);
+  for (int i = 0; i < n; ++i) {
+    double a = 2 * M_PI * i / n;
+    m.add_vertex(radius * std::cos(a), radius * std::sin(a), 0);
+  }
+  for (int i = 0; i < n; ++i) m.add_face(0, 1 + i, 1 + (i + 1) % n);
+  return m;
+}
+
+AngleBounds bounds(double max_angle, double min_angle) {
+  AngleBounds b;
+  b.max_angle = max_angle;
+  b.min_angle = min_angle;
+  b.finalize();
+  return b;
+}
+}  // namespace
+
+TEST_CASE("predicates: triangle angles of known triangles", "[predicates]") {
+  double a[3];
+  triangle_angles({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, a);
+  CHECK(a[0] == Approx(90.0));
+  CHECK(a[1] == Approx(45.0));
+  CHECK(a[2] == Approx(45.0));
+  triangle_angles({0, 0, 0}, {1, 0, 0}, {0.5, std::sqrt(3.0) / 2, 0}, a);
+  for (double x : a) CHECK(x == Approx(60.0));
+  // Nearly degenerate: atan2 keeps tiny angles accurate.
+  triangle_angles({0, 0, 0}, {1, 0, 0}, {0.5, 1e-9, 0}, a);
+  CHECK(a[0] == Approx(std::atan(2e-9) * 180 / M_PI).epsilon(1e-6));
+  CHECK(a[2] == Approx(180.0 - 2 * a[0]));
+}
+
+TEST_CASE("predicates: bad triangle test is exact at the bound", "[predicates]") {
+  const double cos90 = cos_degrees(90.0);
+  CHECK_FALSE(is_bad_triangle({0, 0, 0}, {1, 0, 0}, {0.5, 0.5, 0}, cos90));  // right angle: not obtuse
+  CHECK(is_bad_triangle({0, 0, 0}, {1, 0, 0}, {0.5, 0.49, 0}, cos90));
+  CHECK_FALSE(is_bad_triangle({0, 0, 0}, {1, 0, 0}, {0.5, 0.51, 0}, cos90));
+  // A general bound: an apex of 84.5 degrees breaks 80, one of 79.6 does not.
+  CHECK(is_bad_triangle({0, 0, 0}, {1, 0, 0}, {0.5, 0.55, 0}, std::cos(80 * M_PI / 180)));
+  CHECK_FALSE(is_bad_triangle({0, 0, 0}, {1, 0, 0}, {0.5, 0.6, 0}, std::cos(80 * M_PI / 180)));
+}
+
+TEST_CASE("predicates: fan constraints accept the centre of a regular hexagon", "[predicates]") {
+  CornerMesh mesh = CornerMesh::from_flat(regular_fan(6));
+  VoidRegion region;
+  std::vector<int32_t> star;
+  vertex_star(mesh, 0, star);
+  REQUIRE(build_closed_void(mesh, star, region));
+  REQUIRE(region.ring.size() == 6);
+  REQUIRE(region.interior == std::vector<int32_t>{0});
+  FanConstraints fan(mesh, region, bounds(90, 30), AcceptMode::Strict);
+  const double s = fan.score({0, 0, 0});
+  REQUIRE(std::isfinite(s));
+  CHECK(s == Approx(-std::cos(60 * M_PI / 180)));  // the smallest angle created is 60
+  // Near a ring vertex the apex angles open beyond 90: the diametral spheres exclude it.
+  CHECK_FALSE(std::isfinite(fan.score({0.9, 0.05, 0})));
+  // A stricter minimum angle rejects the same point.
+  FanConstraints strict_min(mesh, region, bounds(90, 61), AcceptMode::Strict);
+  CHECK_FALSE(std::isfinite(strict_min.score({0, 0, 0})));
+  // An acute bound of 59 degrees cannot hold the equilateral fan either.
+  FanConstraints acute(mesh, region, bounds(59, 0), AcceptMode::Strict);
+  CHECK_FALSE(std::isfinite(acute.score({0, 0, 0})));
+}
+
+TEST_CASE("predicates: a square fan's centre is exactly right-angled and rejected", "[predicates]") {
+  CornerMesh mesh = CornerMesh::from_flat(regular_fan(4));
+  VoidRegion region;
+  std::vector<int32_t> star;
+  vertex_star(mesh, 0, star);
+  REQUIRE(build_closed_void(mesh, star, region));
+  FanConstraints fan(mesh, region, bounds(90, 0), AcceptMode::Strict);
+  // Apex angles of 90 degrees break the internal margin that keeps written files safe.
+  CHECK_FALSE(std::isfinite(fan.score({0, 0, 0})));
+  FanConstraints loose(mesh, region, bounds(91, 0), AcceptMode::Strict);
+  CHECK(std::isfinite(loose.score({0, 0, 0})));
+}
+
+TEST_CASE("predicates: folded points are rejected", "[predicates]") {
+  FlatMesh flat = regular_fan(6);
+  CornerMesh mesh = CornerMesh::from_flat(flat);
+  VoidRegion region;
+  std::vector<int32_t> star;
+  vertex_star(mesh, 0, star);
+  REQUIRE(build_closed_void(mesh, star, region));
+  FanConstraints fan(mesh, region, bounds(90, 0), AcceptMode::Strict);
+  // High above the plane every new triangle turns ~80 degrees from the old ones.
+  CHECK_FALSE(std::isfinite(fan.score({0, 0, 3})));
+  CHECK(std::isfinite(fan.score({0, 0, 0.05})));
+}
+
+TEST_CASE("predicates: excluded sub-triangles are exactly those inside one convex region", "[predicates]") {
+  CornerMesh mesh = CornerMesh::from_flat(regular_fan(6));
+  VoidRegion region;
+  std::vector<int32_t> star;
+  vertex_star(mesh, 0, star);
+  REQUIRE(build_closed_void(mesh, star, region));
+  FanConstraints fan(mesh, region, bounds(90, 0), AcceptMode::Strict);
+  REQUIRE(fan.can_prune());
+  // A tiny triangle at the midpoint of ring edge 1-2 lies inside its diametral ball.
+  Vec3 a{1, 0, 0}, b{std::cos(M_PI / 3), std::sin(M_PI / 3), 0};
+  Vec3 m = 0.5 * (a + b);
+  CHECK(fan.excludes_triangle(m, m + Vec3{0.01, 0, 0}, m + Vec3{0, 0.01, 0}));
+  // A triangle around the centre holds acceptable points: never excluded.
+  CHECK_FALSE(fan.excludes_triangle({-0.05, -0.05, 0}, {0.05, -0.05, 0}, {0, 0.05, 0}));
+  // Every point of an excluded triangle scores -inf (sampled check).
+  Vec3 q0 = m, q1 = m + Vec3{0.01, 0, 0}, q2 = m + Vec3{0, 0.01, 0};
+  for (double u = 0; u <= 1; u += 0.25)
+    for (double v = 0; u + v <= 1; v += 0.25) CHECK_FALSE(std::isfinite(fan.score(q0 + u * (q1 - q0) + v * (q2 - q0))));
+}
+
+TEST_CASE("predicates: closest points on triangles and segments", "[predicates]") {
+  Vec3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
+  auto near = [](Vec3 p, Vec3 q) { return norm(p - q) < 1e-15; };
+  CHECK(near(closest_point_on_triangle({0.2, 0.2, 5}, a, b, c), {0.2, 0.2, 0}));
+  CHECK(near(closest_point_on_triangle({-1, -1, 0}, a, b, c), a));
+  CHECK(near(closest_point_on_triangle({2, -0.5, 1}, a, b, c), b));
+  CHECK(near(closest_point_on_triangle({0.5, -2, 0}, a, b, c), {0.5, 0, 0}));
+  CHECK(near(closest_point_on_triangle({1, 1, 0}, a, b, c), {0.5, 0.5, 0}));
+  CHECK(near(closest_point_on_segment({0.3, 4, 0}, a, b), {0.3, 0, 0}));
+  CHECK(near(closest_point_on_segment({-3, 0, 0}, a, b), a));
+}
+
+TEST_CASE("predicates: surface index finds triangles and closest points", "[predicates]") {
+  FlatMesh m = test::triangle_lattice(6, 6);
+  SurfaceIndex index(m);
+  std::vector<int32_t> near;
+  index.triangles_near({2.2, 2.0, 0.0}, 0.3, near);
+  CHECK_FALSE(near.empty());
+  CHECK(near.size() < m.num_faces());
+  auto cp = index.closest_point({2.2, 2.0, 0.7});
+  CHECK(cp.distance == Approx(0.7));
+  CHECK(cp.point.z == 0.0);
+  // The lattice is open: its boundary is four sides long.
+  CHECK(index.boundary_segments().size() / 2 == 2 * (5 + 5));
+  CHECK(index.distance_to_boundary({0.1, 2.0, 0.0}) == Approx(0.1).margin(0.3));
+}
+
+TEST_CASE("predicates: the random stream is keyed and uniform", "[predicates]") {
+  RandomStream a(7, 1, 2, 3), b(7, 1, 2, 3), c(7, 1, 2, 4);
+  bool differs = false;
+  double sum = 0;
+  for (int i = 0; i < 10000; ++i) {
+    double x = a.uniform();
+    CHECK(x == b.uniform());
+    differs = differs || x != c.uniform();
+    REQUIRE(x >= 0.0);
+    REQUIRE(x < 1.0);
+    sum += x;
+  }
+  CHECK(differs);
+  CHECK(sum / 10000 == Approx(0.5).margin(0.02));
+}
