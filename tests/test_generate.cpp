@@ -306,6 +306,27 @@ TEST_CASE("generate: marching cubes surface that leaves the box is open unless c
   CHECK(geometry(closed).signed_volume == Approx(2.0 / 3.0 * 3.14159265358979).epsilon(0.03));
 }
 
+TEST_CASE("generate: marching cubes grid set-up and argument checks", "[generate]") {
+  const gen::Grid g = gen::Grid::cubic({0, 0, 0}, {2.0, 1.0, 0.25}, 16);
+  CHECK(g.cells[0] == 16);
+  CHECK(g.cells[1] == 8);
+  CHECK(g.cells[2] == 2);
+  CHECK(g.hi[2] == Approx(0.25));
+  const gen::ScalarField f = [](double x, double, double) { return x - 0.5; };
+  gen::Grid bad;
+  bad.cells = {0, 4, 4};
+  CHECK_THROWS_AS(gen::marching_cubes(f, bad), std::invalid_argument);
+  CHECK_THROWS_AS(gen::marching_cubes(gen::ScalarField{}, g), std::invalid_argument);
+  CHECK_THROWS_AS(gen::isosurface(gen::Shape::Sphere, 1, 1), std::invalid_argument);
+  // A plane through the box, closed at the box: a box-shaped closed surface
+  // (its edges chamfered by about a cell, as the outer sample layer is outside).
+  const FlatMesh slab = gen::marching_cubes(f, gen::Grid::cubic({0, 0, 0}, {2.0, 1.0, 0.25}, 128));
+  require_manifold(slab, true);
+  CHECK(topology(slab).euler == 2);
+  CHECK(geometry(slab).signed_volume < 0.5 * 1.0 * 0.25);
+  CHECK(geometry(slab).signed_volume > 0.85 * 0.5 * 1.0 * 0.25);
+}
+
 TEST_CASE("generate: empty-space skipping does not change the mesh", "[generate]") {
   const gen::ImplicitShape s = gen::make_shape(gen::Shape::Torus, 11);
   const gen::Grid grid = gen::Grid::cubic(s.lo, s.hi, 50);
@@ -356,6 +377,7 @@ TEST_CASE("generate: shape_by_triangle_count lands near the target", "[generate]
     }
   }
   CHECK(gen::shape_from_name("gyroid_ball") == gen::Shape::GyroidBall);
+  CHECK(gen::resolution_for_triangle_count(gen::Shape::Sphere, 60000, 2) > 40);
   CHECK_FALSE(gen::shape_from_name("cube").has_value());
 }
 

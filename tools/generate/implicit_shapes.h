@@ -2,7 +2,8 @@
 // inside), a Lipschitz bound for empty-space skipping and a box that holds the
 // surface with some margin. The seed moves, rotates or re-draws the shape so
 // different seeds give different grids of triangles; the same seed always
-// gives the same mesh.
+// gives the same mesh (bit for bit with the same libm: the fields use
+// std::sin/cos/exp/log).
 //
 //   sphere       radius 1, centre shifted by up to 0.05 (genus 0)
 //   torus        radii 1 and 0.35, randomly rotated (genus 1)

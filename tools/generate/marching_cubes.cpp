@@ -43,7 +43,10 @@ Grid Grid::cubic(const std::array<double, 3>& lo, const std::array<double, 3>& h
 
 namespace {
 
-constexpr int kBlock = 8;  // cells per block side for empty-space skipping
+// Empty-space skipping works on blocks of kBlock^3 cells, grouped into
+// coarse blocks of kCoarse^3 blocks that are tested first.
+constexpr int kBlock = 4;
+constexpr int kCoarse = 4;
 
 // ---------------------------------------------------------------------------
 // Cube topology. Corner c has coordinates (c & 1, (c >> 1) & 1, (c >> 2) & 1).
@@ -291,6 +294,8 @@ struct Extractor {
   std::vector<int32_t> xe[2], ye[2], ze;
   int32_t plane_threshold[2] = {0, 0};
   int32_t layer_threshold = 0;
+  int coarse_layer = -1;
+  std::vector<uint8_t> coarse;  // activity of the coarse blocks of coarse_layer
   FlatMesh mesh;
 
   Extractor(const ScalarField& f, const Grid& g, const MarchingCubesOptions& o)
@@ -319,25 +324,50 @@ struct Extractor {
     }
   }
 
+  // True when f provably has one sign on the closed cell box [i0,i1]x[j0,j1]x[k0,k1]
+  // (or is all inside there, touches the box and close_at_box makes it cross).
+  bool constant_sign(int i0, int i1, int j0, int j1, int k0, int k1) const {
+    const double ex = (i1 - i0) * h[0], ey = (j1 - j0) * h[1], ez = (k1 - k0) * h[2];
+    const double r = 0.5 * std::sqrt(ex * ex + ey * ey + ez * ez) * opt.lipschitz * (1.0 + 1e-6);
+    const double fc = field(lo[0] + 0.5 * (i0 + i1) * h[0], lo[1] + 0.5 * (j0 + j1) * h[1],
+                            lo[2] + 0.5 * (k0 + k1) * h[2]);
+    const bool on_box = i0 == 0 || j0 == 0 || k0 == 0 || i1 == n[0] || j1 == n[1] || k1 == n[2];
+    return fc > r || (fc < -r && !(opt.close_at_box && on_box));
+  }
+
   // Block activity of one block layer: 0 when the block provably has no
-  // sign change in its closed extent.
-  void activity(int bz, std::vector<uint8_t>& act) const {
+  // sign change in its closed extent. Coarse blocks are tested first (their
+  // closed extent holds those of their blocks); one coarse layer is cached.
+  void activity(int bz, std::vector<uint8_t>& act) {
     const bool exists = bz >= 0 && bz < nb[2];
     act.assign(static_cast<std::size_t>(nb[0]) * nb[1], exists ? 1 : 0);
     if (!exists || !(opt.lipschitz > 0.0)) return;
+    const int span = kBlock * kCoarse;
+    const int ncx = (n[0] + span - 1) / span, ncy = (n[1] + span - 1) / span;
+    const int cz = bz / kCoarse;
+    if (cz != coarse_layer) {
+      coarse_layer = cz;
+      coarse.assign(static_cast<std::size_t>(ncx) * ncy, 0);
+      const int k0 = cz * span, k1 = std::min(k0 + span, n[2]);
+      for (int cy = 0; cy < ncy; ++cy) {
+        for (int cx = 0; cx < ncx; ++cx) {
+          const int i0 = cx * span, j0 = cy * span;
+          coarse[static_cast<std::size_t>(cy) * ncx + cx] =
+              constant_sign(i0, std::min(i0 + span, n[0]), j0, std::min(j0 + span, n[1]), k0, k1) ? 0 : 1;
+        }
+      }
+    }
     const int k0 = bz * kBlock, k1 = std::min(k0 + kBlock, n[2]);
     for (int by = 0; by < nb[1]; ++by) {
       const int j0 = by * kBlock, j1 = std::min(j0 + kBlock, n[1]);
       for (int bx = 0; bx < nb[0]; ++bx) {
         const int i0 = bx * kBlock, i1 = std::min(i0 + kBlock, n[0]);
-        const double ex = (i1 - i0) * h[0], ey = (j1 - j0) * h[1], ez = (k1 - k0) * h[2];
-        const double r = 0.5 * std::sqrt(ex * ex + ey * ey + ez * ez) * opt.lipschitz * (1.0 + 1e-6);
-        const double fc = field(lo[0] + 0.5 * (i0 + i1) * h[0], lo[1] + 0.5 * (j0 + j1) * h[1],
-                                lo[2] + 0.5 * (k0 + k1) * h[2]);
-        const bool on_box = i0 == 0 || j0 == 0 || k0 == 0 || i1 == n[0] || j1 == n[1] || k1 == n[2];
-        const bool all_out = fc > r;
-        const bool all_in = fc < -r && !(opt.close_at_box && on_box);
-        act[static_cast<std::size_t>(by) * nb[0] + bx] = (all_out || all_in) ? 0 : 1;
+        const std::size_t b = static_cast<std::size_t>(by) * nb[0] + bx;
+        if (!coarse[static_cast<std::size_t>(by / kCoarse) * ncx + bx / kCoarse]) {
+          act[b] = 0;
+        } else {
+          act[b] = constant_sign(i0, i1, j0, j1, k0, k1) ? 0 : 1;
+        }
       }
     }
   }
@@ -441,7 +471,9 @@ struct Extractor {
               }
               if (*slot < threshold) {
                 const double f0 = v[c0], f1 = v[t.edge_corner[e][1]];
-                const double tt = std::clamp(f0 / (f0 - f1), clamp, 1.0 - clamp);
+                double tt = f0 / (f0 - f1);
+                if (std::isnan(tt)) tt = 0.5;  // infinite field values at both ends
+                tt = std::clamp(tt, clamp, 1.0 - clamp);
                 double px = lo[0] + (i + dx) * h[0];
                 double py = lo[1] + (j + dy) * h[1];
                 double pz = lo[2] + (k + dz) * h[2];

@@ -15,14 +15,19 @@
 // Triangles are the usual scan-like mix of slivers, needles and obtuse ones.
 //
 // No zero-area faces: a vertex's position along its grid edge is clamped to
-// [edge_clamp, 1 - edge_clamp], so no vertex sits on a grid corner; three
-// vertices on three distinct edges of one cube are then never collinear and
-// every triangle has area >= about 0.4 * edge_clamp^2 * cell^2.
+// [edge_clamp, 1 - edge_clamp], so no vertex sits on a grid corner (this is
+// the "nudge away from the corner"; a sample exactly 0 simply counts as
+// outside). Three vertices on three distinct edges of one cube are then never
+// collinear (a line meets a convex body's boundary twice at most), and a fan
+// centroid lies strictly inside its cube, so every triangle has an area of at
+// least about 0.8 * edge_clamp^2 * cell^2 (the corner-cutting triangle).
+// Nothing is removed or collapsed after extraction.
 //
 // Memory: O(nx * ny) scratch (two sample planes and the edge-vertex caches)
 // plus the output; the grid is streamed plane by plane. With a Lipschitz bound
-// on f, blocks of 8^3 cells that provably hold no surface are skipped without
-// sampling them, so cost scales with the surface area, not the volume.
+// on f, blocks of 4^3 cells (tested in groups of 16^3 first) that provably
+// hold no surface are skipped without sampling them, so the cost scales with
+// the surface area rather than the volume.
 #pragma once
 #include <array>
 #include <cstddef>
@@ -53,14 +58,16 @@ struct MarchingCubesOptions {
   // Treat samples on the outer faces of the grid as outside, so the surface is
   // closed even where the shape touches the box.
   bool close_at_box = true;
-  // Vertex parameter along its grid edge is kept in [edge_clamp, 1 - edge_clamp].
+  // Vertex parameter along its grid edge is kept in [edge_clamp, 1 - edge_clamp]
+  // (0 allows vertices on grid corners, hence zero-area triangles).
   double edge_clamp = 1e-3;
   // Expected number of triangles (0: unknown), used only to reserve memory.
   std::size_t reserve_triangles = 0;
 };
 
-// Throws std::invalid_argument on a bad grid or std::length_error when the
-// mesh would exceed 32-bit indices.
+// `field` is called from one thread only, in a fixed order, so the output is
+// deterministic. Throws std::invalid_argument on a bad grid or
+// std::length_error when the mesh would exceed 32-bit indices.
 FlatMesh marching_cubes(const ScalarField& field, const Grid& grid,
                         const MarchingCubesOptions& options = {});
 
