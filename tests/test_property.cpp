@@ -1,0 +1,133 @@
+// Property tests: every invariant of the quality contract, checked after
+// every single operator application on real meshes. A failed application
+// must leave the mesh bit-identical; a committed one must keep the corner
+// table an oriented manifold, create no degenerate triangle, never raise the
+// obtuse count, never take an angle below the floor, and put every new or
+// moved vertex on the input surface.
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "io/read_mesh.h"
+#include "kernels/operator.h"
+#include "mesh/corner_mesh_integrity.h"
+#include "test_support.h"
+
+using namespace ninety;
+
+namespace {
+
+struct Angles {
+  int64_t bad = 0;
+  double min_angle = 180;
+};
+
+Angles measure(const CornerMesh& m, double cos_max) {
+  Angles a;
+  for (int32_t t = 0; t < m.face_slots(); ++t) {
+    if (!m.face_alive(t)) continue;
+    Vec3 p[3];
+    for (int k = 0; k < 3; ++k) p[k] = position(m, m.V[3 * t + k]);
+    double ang[3];
+    triangle_angles(p[0], p[1], p[2], ang);
+    a.min_angle = std::min({a.min_angle, ang[0], ang[1], ang[2]});
+    if (is_bad_triangle(p[0], p[1], p[2], cos_max)) ++a.bad;
+  }
+  return a;
+}
+
+struct Stats {
+  int64_t attempts = 0, commits = 0;
+};
+
+// Runs `rounds` rounds of the five operators over every bad triangle, with
+// every invariant checked after every application.
+Stats run_checked(const FlatMesh& input, int rounds, int max_attempts_per_pass) {
+  SurfaceIndex surface(input);
+  CornerMesh mesh = CornerMesh::from_flat(input);
+  BoundaryTrack track;
+  track.init(mesh, surface);
+  AngleBounds bounds;
+  bounds.max_angle = 90;
+  bounds.min_angle = measure(mesh, 0.0).min_angle;
+  bounds.finalize();
+  const double floor_angle = bounds.min_angle;
+  const double cos_bad = cos_degrees(90.0);
+  const double tolerance = 1e-12 * surface.bbox_diagonal();
+  Stats stats;
+  for (int round = 0; round < rounds; ++round) {
+    for (int o = 0; o < kOperatorCount; ++o) {
+      const Operator op = static_cast<Operator>(o);
+      OperatorContext ctx{mesh, surface, track, bounds, SamplerOptions{}, AcceptMode::Strict, round > 0, 0};
+      std::vector<int32_t> bad;
+      for (int32_t t = 0; t < mesh.face_slots(); ++t)
+        if (mesh.face_alive(t) && is_bad_triangle(position(mesh, mesh.V[3 * t]), position(mesh, mesh.V[3 * t + 1]),
+                                                  position(mesh, mesh.V[3 * t + 2]), cos_bad))
+          bad.push_back(t);
+      if (static_cast<int>(bad.size()) > max_attempts_per_pass) bad.resize(static_cast<std::size_t>(max_attempts_per_pass));
+      for (int32_t t : bad) {
+        if (!mesh.face_alive(t)) continue;
+        const Angles before = measure(mesh, cos_bad);
+        const test::Snapshot snapshot(mesh);
+        RandomStream rng(11, static_cast<uint64_t>(round * 5 + o), static_cast<uint64_t>(t));
+        ++stats.attempts;
+        const bool committed = apply_operator(op, ctx, t, rng);
+        if (!committed) {
+          INFO(operator_name(op) << " failed on triangle " << t);
+          REQUIRE(snapshot.same_as(mesh));
+          continue;
+        }
+        ++stats.commits;
+        INFO(operator_name(op) << " committed on triangle " << t);
+        REQUIRE(check_corner_mesh(mesh) == "");
+        const Angles after = measure(mesh, cos_bad);
+        REQUIRE(after.bad <= before.bad);
+        REQUIRE(after.min_angle >= floor_angle - 1e-9);
+        REQUIRE(after.min_angle > 0.0);
+        // New or moved vertices lie on the input surface.
+        for (int32_t v = 0; v < mesh.vertex_slots(); ++v) {
+          if (!mesh.vertex_alive(v)) continue;
+          const bool moved = v >= static_cast<int32_t>(snapshot.x.size()) || snapshot.vc[v] < 0 ||
+                             snapshot.x[v] != mesh.x[v] || snapshot.y[v] != mesh.y[v] || snapshot.z[v] != mesh.z[v];
+          if (!moved) continue;
+          const auto cp = surface.closest_point(position(mesh, v));
+          REQUIRE(cp.distance <= tolerance);
+          // Orientation agrees with the input surface under the vertex.
+          std::vector<int32_t> star;
+          vertex_star(mesh, v, star);
+          Vec3 n;
+          for (int32_t f : star) n = n + face_normal(mesh, f);
+          REQUIRE(dot(normalized(n), surface.triangle_normal(cp.triangle)) > 0.0);
+        }
+      }
+    }
+  }
+  return stats;
+}
+
+}  // namespace
+
+TEST_CASE("property: invariants after every operator on real meshes", "[property]") {
+  for (const char* name : {"fd_femur.obj", "dr_femur.obj", "mps_nonuniform_homer.obj"}) {
+    SECTION(name) {
+      const FlatMesh input = read_mesh(test::bundled(name));
+      const Stats s = run_checked(input, 2, 120);
+      INFO(name << ": " << s.commits << " commits of " << s.attempts << " attempts");
+      CHECK(s.commits > 0);
+    }
+  }
+}
+
+TEST_CASE("property: invariants after every operator on a mesh with boundary", "[property]") {
+  // An open strip: the lattice with every interior vertex pushed off its
+  // regular position, so that many triangles are obtuse.
+  FlatMesh f = test::triangle_lattice(12, 12);
+  RandomStream rng(5, 5);
+  for (std::size_t v = 0; v < f.num_vertices(); ++v) {
+    f.x[v] += 0.5 * (rng.uniform() - 0.5);
+    f.y[v] += 0.5 * (rng.uniform() - 0.5);
+  }
+  const Stats s = run_checked(f, 2, 1000);
+  CHECK(s.commits > 0);
+}
