@@ -1,0 +1,70 @@
+// End-to-end: remesh real meshes, write the result to a file, read it back
+// and verify the whole quality contract on what was written: no angle above
+// 90 degrees (1e-9 tolerance), none below the input's minimum, every vertex
+// on the input surface, the same topology, vertex count within 5%.
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "engine/remesher.h"
+#include "io/read_mesh.h"
+#include "io/write_mesh.h"
+#include "quality/contract_check.h"
+#include "quality/mesh_validation.h"
+#include "test_support.h"
+
+using namespace ninety;
+
+namespace {
+
+void remesh_and_check(const std::string& path, const std::string& extension, uint64_t seed = 1) {
+  const FlatMesh input = read_mesh(path);
+  validate_mesh(input, path);
+  RemeshOptions options;
+  options.seed = seed;
+  options.quiet = true;
+  Remesher remesher(input, options);
+  FixedSchedule schedule;
+  const RemeshReport report = remesher.run(schedule);
+  INFO(path << ": " << report.in.obtuse << " obtuse -> " << report.out.obtuse << " in " << report.passes
+            << " passes (" << report.stop_reason << ")");
+  CHECK(report.out.obtuse == 0);
+  CHECK(report.stop_reason == "non-obtuse");
+
+  const auto dir = test::fresh_temp_dir("e2e");
+  const std::string out = (dir / ("out" + extension)).string();
+  write_mesh(out, remesher.result());
+  const FlatMesh written = read_mesh(out);
+  const ContractCheck check = check_contract(input, written);
+  for (const auto& v : check.violations) INFO(v);
+  CHECK(check.ok);
+  CHECK(check.max_angle <= 90.0 + 1e-9);
+  CHECK(check.vertex_ratio > 0.95);
+  CHECK(check.vertex_ratio < 1.05);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+
+TEST_CASE("e2e: bundled meshes reach zero obtuse and the written file keeps the contract", "[e2e]") {
+  for (const char* name : {"fd_femur.obj", "dr_femur.obj", "mps_nonuniform_homer.obj", "fd_elephant.obj"}) {
+    SECTION(name) { remesh_and_check(test::bundled(name), ".obj"); }
+  }
+}
+
+TEST_CASE("e2e: written as binary PLY and OFF the contract holds too", "[e2e]") {
+  remesh_and_check(test::bundled("dr_femur.obj"), ".ply");
+  remesh_and_check(test::bundled("fd_femur.obj"), ".off");
+}
+
+TEST_CASE("e2e: dataset meshes (../shared/data/meshimp)", "[e2e][dataset]") {
+  const char* names[] = {"cvt_davidhead.obj", "dr_hip.obj",           "dr_kiss.obj", "fd_kiss.obj",
+                         "mps_uniform_bunny.obj", "mps_uniform_fertility.obj", "gargoyle.obj"};
+  for (const char* name : names) {
+    const std::string path = test::dataset(name);
+    if (!test::exists(path)) {
+      WARN("skipping " << name << ": " << path << " is not there (no ../shared beside this checkout)");
+      continue;
+    }
+    SECTION(name) { remesh_and_check(path, ".obj"); }
+  }
+}
