@@ -17,7 +17,6 @@
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
-#include <string>
 #include <vector>
 
 namespace ninety::generate {
@@ -324,8 +323,10 @@ struct Extractor {
     }
   }
 
-  // True when f provably has one sign on the closed cell box [i0,i1]x[j0,j1]x[k0,k1]
-  // (or is all inside there, touches the box and close_at_box makes it cross).
+  // True when f provably keeps one sign on the closed cell range
+  // [i0,i1]x[j0,j1]x[k0,k1] (|f(centre)| > L * half diagonal), so none of its
+  // cells holds surface. With close_at_box an all-inside range touching the
+  // grid boundary does not qualify: its boundary samples are forced outside.
   bool constant_sign(int i0, int i1, int j0, int j1, int k0, int k1) const {
     const double ex = (i1 - i0) * h[0], ey = (j1 - j0) * h[1], ez = (k1 - k0) * h[2];
     const double r = 0.5 * std::sqrt(ex * ex + ey * ey + ez * ez) * opt.lipschitz * (1.0 + 1e-6);
@@ -509,15 +510,12 @@ struct Extractor {
   }
 
   void run() {
-    std::vector<uint8_t> act_prev, act_cur, act_next, mask;
+    std::vector<uint8_t> act_cur, act_next, mask;
     activity(0, act_cur);
     for (int k = 0; k < n[2]; ++k) {
       const int bz = k / kBlock;
       if (k % kBlock == 0) {
-        if (k > 0) {
-          act_prev.swap(act_cur);
-          act_cur.swap(act_next);
-        }
+        if (k > 0) act_cur.swap(act_next);
         activity(bz + 1, act_next);
       }
       const int32_t start = static_cast<int32_t>(mesh.x.size());
