@@ -103,6 +103,17 @@ PassResult Remesher::run_pass(Operator op) {
   }
   OperatorContext ctx{mesh_, *surface_, boundary_, bounds, sampler, AcceptMode::Strict, state_.effort >= 1, 0};
   const uint64_t pass_key = static_cast<uint64_t>(state_.operator_pass);
+  // Keep the vertex count near the input's: a remesher that halves or
+  // doubles the mesh has changed the user's resolution.
+  const bool removes = op == Operator::Ejection || op == Operator::AttractorEjection;
+  const bool adds = op == Operator::Injection || op == Operator::RepellerInjection;
+  const double v_in = static_cast<double>(report_.in.vertices);
+  auto within_budget = [&] {
+    const double v = mesh_.live_vertices();
+    if (removes) return v - 1 >= (1.0 - options_.vertex_budget) * v_in;
+    if (adds) return v + 1 <= (1.0 + options_.vertex_budget) * v_in;
+    return true;
+  };
   std::size_t visited = 0;
   for (const auto& [c, t] : bad) {
     if ((++visited & 255) == 0 && (out_of_time() || (should_stop && should_stop()))) {
@@ -110,6 +121,7 @@ PassResult Remesher::run_pass(Operator op) {
       break;
     }
     if (!mesh_.face_alive(t) || smallest_cosine(mesh_, t) >= cos_bad) continue;
+    if (!within_budget()) break;
     RandomStream rng(options_.seed, pass_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op));
     ++result.counters.attempts;
     ctx.mode = AcceptMode::Strict;

@@ -17,7 +17,7 @@ namespace ninety::cli {
 int remesh_command(int argc, char** argv) {
   Arguments args(argc, argv, 2,
                  {"output", "max-angle", "min-angle", "seed", "max-passes", "time-limit", "report", "threads",
-                  "darts", "schedule"},
+                  "darts", "schedule", "relax-after"},
                  {"quiet"});
   if (args.positional().size() != 1) throw InputError("remesh needs exactly one input mesh (ninety remesh IN -o OUT)");
   const std::string in = args.positional()[0];
@@ -34,6 +34,7 @@ int remesh_command(int argc, char** argv) {
   opt.threads = static_cast<int>(args.integer("threads", 0, 0, 4096));
   opt.sampler.darts = static_cast<int>(args.integer("darts", opt.sampler.darts, 1, 100000));
   opt.quiet = args.has("quiet");
+  opt.stuck_rounds_before_relaxing = static_cast<int>(args.integer("relax-after", opt.stuck_rounds_before_relaxing, 0, 1000));
   const std::string schedule_name = args.text("schedule", "fixed");
   const std::string report_path = args.text("report", "");
 

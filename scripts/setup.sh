@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Set-up on a fresh Debian machine: installs what is missing from Debian's
+# packages, builds Release into build/, and remeshes the bundled demo mesh
+# (data/dr_femur.obj -> out/dr_femur.obj), then verifies the written file.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(cmake g++ make libembree-dev libtbb-dev libeigen3-dev nlohmann-json3-dev catch2
+          libxtensor-dev libxsimd-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo=sudo
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$(nproc)"
+
+mkdir -p out
+./build/ninety remesh data/dr_femur.obj -o out/dr_femur.obj --report out/dr_femur.json
+./build/ninety check data/dr_femur.obj out/dr_femur.obj
