@@ -353,10 +353,14 @@ TEST_CASE("cli: infinite coordinate", "[cli]") {
     expect_refused(box, "remesh bad.obj -o out.obj --quiet", {"bad.obj:2:", "infinite"});
   }
   SECTION("OBJ, a number too big for a double") {
-    // Says "malformed number '1e999'" rather than "infinite"; either way the
-    // line is named and the run refused.
     box.write("bad.obj", obj_with_second_vertex("1 0 1e999"));
-    expect_refused(box, "remesh bad.obj -o out.obj --quiet", {"bad.obj:2:", "1e999"});
+    expect_refused(box, "remesh bad.obj -o out.obj --quiet",
+                   {"bad.obj:2:", "'1e999'", "coordinate out of range of a double (infinite)"});
+  }
+  SECTION("OFF, a number too big for a double") {
+    box.write("bad.off", "OFF\n3 1 0\n0 0 0\n1 -2e400 0\n0 1 0\n3 0 1 2\n");
+    expect_refused(box, "remesh bad.off -o out.obj --quiet",
+                   {"bad.off:4:", "'-2e400'", "coordinate out of range of a double (infinite)"});
   }
   SECTION("binary PLY") {
     box.write("bad.ply", octahedron_ply(8, 8, std::numeric_limits<float>::infinity()));
@@ -438,13 +442,26 @@ TEST_CASE("cli: OFF with wrong counts", "[cli]") {
   Sandbox box;
   SECTION("more faces declared than present") {
     box.write("bad.off", octahedron_off("6 9 0"));
-    expect_refused(box, "remesh bad.off -o out.obj --quiet", {"bad.off:", "8 of 9 faces"});
+    expect_refused(box, "remesh bad.off -o out.obj --quiet", {"bad.off:17:", "8 of 9 faces", "counts line (line 2)"});
   }
   SECTION("more vertices declared than present") {
-    // The reader takes the first face line as the missing vertex and then
-    // fails on a later line; the message does not point at the counts.
+    // The first face line (line 9) is where vertex 7 was promised.
     box.write("bad.off", octahedron_off("7 8 0"));
-    expect_refused(box, "remesh bad.off -o out.obj --quiet", {"bad.off:"});
+    expect_refused(box, "remesh bad.off -o out.obj --quiet",
+                   {"bad.off:9:", "expected vertex 7 of 7", "counts line (line 2)", "found a face line"});
+  }
+  SECTION("more vertices and fewer faces declared than present") {
+    // Would read as 7 vertices (one unused) and 7 faces if taken literally.
+    box.write("bad.off", octahedron_off("7 7 0"));
+    expect_refused(box, "remesh bad.off -o out.obj --quiet",
+                   {"bad.off:9:", "expected vertex 7 of 7", "counts line (line 2)", "found a face line"});
+  }
+  SECTION("fewer vertices declared than present") {
+    // The last vertex line (line 8) is where face 1 was expected.
+    box.write("bad.off", octahedron_off("5 8 0"));
+    expect_refused(box, "remesh bad.off -o out.obj --quiet",
+                   {"bad.off:8:", "expected face 1 of 8", "counts line (line 2)", "found a vertex line",
+                    "declared only 5 vertices"});
   }
   SECTION("counts line is not numbers") {
     box.write("bad.off", octahedron_off("six 8 0"));
@@ -456,16 +473,14 @@ TEST_CASE("cli: OFF with wrong counts", "[cli]") {
   }
 }
 
-// KNOWN BUG: the OFF reader stops after the declared number of faces and
-// ignores the rest, so a file whose counts line understates its faces is
-// accepted and silently loses faces (here the octahedron becomes an open
-// mesh). Tagged [!shouldfail] so the suite stays green; when the reader
-// starts rejecting trailing data this test will report it and the tag should
-// be removed.
-TEST_CASE("cli: OFF declaring fewer faces than it holds is refused", "[cli][!shouldfail]") {
+// A counts line that understates the faces must not silently drop the rest
+// (here the octahedron would become an open mesh): the first extra line,
+// line 16, is named along with what the counts line declared.
+TEST_CASE("cli: OFF declaring fewer faces than it holds is refused", "[cli]") {
   Sandbox box;
   box.write("bad.off", octahedron_off("6 7 0"));
-  expect_refused(box, "remesh bad.off -o out.obj --quiet", {"bad.off"});
+  expect_refused(box, "remesh bad.off -o out.obj --quiet",
+                 {"bad.off:16:", "unexpected data after the last face", "counts line (line 2) declared 7 faces"});
 }
 
 // ---------------------------------------------------------------- paths ----

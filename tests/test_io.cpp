@@ -368,9 +368,13 @@ TEST_CASE("io: error: NaN or infinite coordinate", "[io]") {
 
 TEST_CASE("io: error: truncated file", "[io]") {
   CHECK_THAT(error_of([] { off("OFF\n3 1 0\n0 0 0\n1 0 0\n", "t.off"); }),
-             Catch::Contains("t.off:5:") && Catch::Contains("file ends after 2 of 3 vertices"));
+             Catch::Contains("t.off:5:") &&
+                 Catch::Contains("file ends after 2 of 3 vertices declared by the counts line "
+                                 "(line 2)"));
   CHECK_THAT(error_of([] { off("OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "t.off"); }),
-             Catch::Contains("t.off:7:") && Catch::Contains("file ends after 1 of 2 faces"));
+             Catch::Contains("t.off:7:") &&
+                 Catch::Contains("file ends after 1 of 2 faces declared by the counts line "
+                                 "(line 2)"));
   CHECK_THAT(error_of([] {
                ply("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                    "property float z\nelement face 2\nproperty list uchar int vertex_indices\n"
@@ -391,6 +395,164 @@ TEST_CASE("io: error: truncated file", "[io]") {
              Catch::Contains("t.ply: face 0:") && Catch::Contains("file ends early"));
   CHECK_THAT(error_of([] { ply("ply\nformat ascii 1.0\nelement vertex 3\n", "t.ply"); }),
              Catch::Contains("t.ply:4:") && Catch::Contains("file ends inside the PLY header"));
+}
+
+// The octahedron as OFF text under a given counts line: vertices on lines
+// 3-8, faces on lines 9-16.
+std::string octahedron_off(const std::string& counts) {
+  return "OFF\n" + counts +
+         "\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n"
+         "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n";
+}
+
+TEST_CASE("io: error: OFF counts line disagrees with the file", "[io]") {
+  CHECK(off(octahedron_off("6 8 0")).num_faces() == 8);
+  SECTION("fewer faces declared than the file holds") {
+    CHECK_THAT(error_of([] { off(octahedron_off("6 7 0"), "c.off"); }),
+               Catch::Equals("c.off:16: unexpected data after the last face ('3 0 3 5'): the "
+                             "counts line (line 2) declared 7 faces"));
+    CHECK_THAT(error_of([] { off(octahedron_off("6 1 0") + "# trailing comment\n", "c.off"); }),
+               Catch::StartsWith("c.off:10: unexpected data after the last face ('3 2 1 4')") &&
+                   Catch::EndsWith("declared 1 faces"));
+    // Counts on the header line: that is the counts line.
+    CHECK_THAT(error_of([] { off("OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 2 1\n", "c.off"); }),
+               Catch::StartsWith("c.off:6: unexpected data after the last face") &&
+                   Catch::Contains("the counts line (line 1) declared 1 faces"));
+    // Trailing blank lines and comments are not data.
+    CHECK(off(octahedron_off("6 8 0") + "\n  \n# end\n").num_faces() == 8);
+  }
+  SECTION("more faces declared than the file holds") {
+    CHECK_THAT(error_of([] { off(octahedron_off("6 9 0"), "c.off"); }),
+               Catch::Equals("c.off:17: file ends after 8 of 9 faces declared by the counts line "
+                             "(line 2)"));
+  }
+  SECTION("more vertices declared than the file holds") {
+    // The first face line is read as vertex 7, so the faces then run out...
+    CHECK_THAT(error_of([] { off(octahedron_off("7 8 0"), "c.off"); }),
+               Catch::Equals("c.off:9: expected vertex 7 of 7 declared by the counts line (line "
+                             "2), found a face line ('3 0 2 4')"));
+    // ... or the vertices do ...
+    CHECK_THAT(error_of([] { off(octahedron_off("20 8 0"), "c.off"); }),
+               Catch::Equals("c.off:9: expected vertex 7 of 20 declared by the counts line (line "
+                             "2), found a face line ('3 0 2 4')"));
+    // ... or, when the face count is short too, the file would parse with an
+    // unused vertex: refused all the same.
+    CHECK_THAT(error_of([] { off(octahedron_off("7 7 0"), "c.off"); }),
+               Catch::Equals("c.off:9: expected vertex 7 of 7 declared by the counts line (line "
+                             "2), found a face line ('3 0 2 4')"));
+  }
+  SECTION("fewer vertices declared than the file holds") {
+    CHECK_THAT(error_of([] { off(octahedron_off("5 8 0"), "c.off"); }),
+               Catch::Equals("c.off:8: expected face 1 of 8 declared by the counts line (line 2), "
+                             "found a vertex line ('0 0 -1'); the counts line declared only 5 "
+                             "vertices"));
+    CHECK_THAT(error_of([] { off(octahedron_off("4 8 0"), "c.off"); }),
+               Catch::StartsWith("c.off:7: expected face 1 of 8") &&
+                   Catch::EndsWith("declared only 4 vertices"));
+  }
+  SECTION("a bad face line later on is not blamed on the counts") {
+    CHECK_THAT(error_of([] { off("OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0 0 1\n", "c.off"); }),
+               Catch::Equals("c.off:7: face has 0 vertices (at least 3 needed)"));
+  }
+  SECTION("COFF vertices that read as faces are only blamed when unused") {
+    // Vertex 4 ("3 0 1 2 3 1 1": x y z r g b a) reads as a face but is used,
+    // so the bad face line is reported as it is.
+    CHECK_THAT(error_of([] {
+                 off("COFF\n4 2 0\n0 0 0 1 1 1 1\n1 0 0 1 1 1 1\n1 1 0 1 1 1 1\n3 0 1 2 3 1 1\n"
+                     "3 0 1 3\n3 0 2 x\n",
+                     "c.off");
+               }),
+               Catch::Equals("c.off:8: malformed face index 'x'"));
+  }
+  SECTION("COFF vertices with integer colours are still read") {
+    CHECK(off("COFF\n4 2 0\n0 0 0 3 0 1 2\n1 0 0 3 1 2 3\n1 1 0 3 0 2 3\n0 1 0 3 0 1 3\n"
+              "3 0 1 2\n3 0 2 3\n")
+              .num_faces() == 2);
+  }
+}
+
+TEST_CASE("io: number too large or too small for a double", "[io]") {
+  CHECK_THAT(error_of([] { obj("v 0 0 0\nv 1 0 1e999\nv 0 1 0\nf 1 2 3\n", "b.obj"); }),
+             Catch::Equals("b.obj:2: coordinate out of range of a double (infinite): '1e999' in "
+                           "vertex"));
+  CHECK_THAT(error_of([] { off("OFF\n3 1 0\n0 0 0\n1 0 0\n0 -1E+400 0\n3 0 1 2\n", "b.off"); }),
+             Catch::Equals("b.off:5: coordinate out of range of a double (infinite): '-1E+400' in "
+                           "vertex"));
+  const std::string ply_head =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  CHECK_THAT(error_of([&] { ply(ply_head + "0 0 0\n1 0 0\n0 1 +1e999\n3 0 1 2\n", "b.ply"); }),
+             Catch::Equals("b.ply:12: vertex 2: coordinate out of range of a double (infinite): "
+                           "'+1e999'"));
+  CHECK_THAT(
+      error_of([&] { ply(ply_head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 1e999\n", "b.ply"); }),
+      Catch::Equals("b.ply:13: face 0: number out of range of a double (infinite): '1e999'"));
+  // Too small is not an error: the nearest double is zero, of the number's sign.
+  const FlatMesh tiny =
+      obj("v 1e-999 -1e-999 0.000000001e-400\nv -123456789e-1000000000000000000000 0 0\n"
+          "v 1 0 0\nv 0 1 0\nf 1 3 4\n");
+  CHECK(tiny.x[0] == 0.0);
+  CHECK_FALSE(std::signbit(tiny.x[0]));
+  CHECK(tiny.y[0] == 0.0);
+  CHECK(std::signbit(tiny.y[0]));
+  CHECK(tiny.z[0] == 0.0);
+  CHECK(tiny.x[1] == 0.0);
+  CHECK(std::signbit(tiny.x[1]));
+  // Long in digits but not out of range, and subnormals, are plain numbers.
+  const FlatMesh fine =
+      obj("v 1e308 5e-324 100000000000000000000000000000e-30\nv 0.000000000000000000001e329 0 0\n"
+          "v 1 0 0\nv 0 1 0\nf 1 3 4\n");
+  CHECK(fine.x[0] == 1e308);
+  CHECK(fine.y[0] == 5e-324);
+  CHECK(fine.z[0] == 0.1);
+  CHECK(fine.x[1] == 1e308);
+}
+
+TEST_CASE("io: face lines", "[io]") {
+  std::vector<int32_t> lines = {99, 99};  // replaced, not appended to
+  SECTION("OBJ: a split polygon gives each triangle its line") {
+    std::istringstream in("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n# faces\nf 1 2 3 4\n\nf 1 3 2\n");
+    const FlatMesh m = read_obj(in, "l.obj", &lines);
+    CHECK(m.num_faces() == 3);
+    CHECK(lines == std::vector<int32_t>{6, 6, 8});
+  }
+  SECTION("OFF") {
+    std::istringstream in(octahedron_off("6 8 0"));
+    read_off(in, "l.off", &lines);
+    CHECK(lines == std::vector<int32_t>{9, 10, 11, 12, 13, 14, 15, 16});
+  }
+  SECTION("ascii PLY, faces before vertices, several lines per element") {
+    std::istringstream in(
+        "ply\nformat ascii 1.0\nelement face 2\nproperty list uchar int vertex_indices\n"
+        "element vertex 4\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
+        "4 0 1 2 3\n\n3\n0 2 1\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n");
+    const FlatMesh m = read_ply(in, "l.ply", &lines);
+    // The triangle is taken at once, the quad split once there are vertices.
+    REQUIRE(m.num_faces() == 3);
+    CHECK(std::vector<int32_t>(m.faces.begin(), m.faces.begin() + 3) ==
+          std::vector<int32_t>{0, 2, 1});
+    CHECK(lines == std::vector<int32_t>{12, 10, 10});
+  }
+  SECTION("binary PLY: unknown") {
+    std::string data =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+        "property float y\nproperty float z\nelement face 1\n"
+        "property list uchar int vertex_indices\nend_header\n";
+    for (float c : {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f}) put(data, c, false);
+    put<uint8_t>(data, 3, false);
+    for (int32_t i : {0, 1, 2}) put(data, i, false);
+    std::istringstream in(data);
+    read_ply(in, "l.ply", &lines);
+    CHECK(lines == std::vector<int32_t>{0});
+  }
+  SECTION("read_mesh from a file") {
+    TempDir dir;
+    const std::string path = dir.file("l.obj");
+    write_text(path, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    CHECK(read_mesh(path, &lines).num_faces() == 1);
+    CHECK(lines == std::vector<int32_t>{4});
+    CHECK(read_mesh(path, nullptr).num_faces() == 1);
+  }
 }
 
 TEST_CASE("io: error: face with fewer than 3 vertices", "[io]") {

@@ -68,20 +68,27 @@ std::string read_whole_file(const std::string& path) {
   return bytes;
 }
 
-FlatMesh read_mesh_buffer(const char* data, std::size_t size, const std::string& path) {
+FlatMesh read_mesh_buffer(const char* data, std::size_t size, const std::string& path,
+                          std::vector<int32_t>* face_lines) {
   const std::string ext = lowercase_extension(path);
-  if (ext == ".obj") return read_obj_buffer(data, size, path);
-  if (ext == ".ply") return read_ply_buffer(data, size, path);
-  if (ext == ".off") return read_off_buffer(data, size, path);
+  if (ext == ".obj") return read_obj_buffer(data, size, path, face_lines);
+  if (ext == ".ply") return read_ply_buffer(data, size, path, face_lines);
+  if (ext == ".off") return read_off_buffer(data, size, path, face_lines);
   unknown_extension(path, ext);
 }
 
-FlatMesh read_mesh(const std::string& path) {
+FlatMesh read_mesh_buffer(const char* data, std::size_t size, const std::string& path) {
+  return read_mesh_buffer(data, size, path, nullptr);
+}
+
+FlatMesh read_mesh(const std::string& path, std::vector<int32_t>* face_lines) {
   // Check the extension first: no point reading a gigabyte we cannot parse.
   const std::string ext = lowercase_extension(path);
   if (ext != ".obj" && ext != ".ply" && ext != ".off") unknown_extension(path, ext);
   const std::string bytes = read_whole_file(path);
-  return read_mesh_buffer(bytes.data(), bytes.size(), path);
+  return read_mesh_buffer(bytes.data(), bytes.size(), path, face_lines);
 }
+
+FlatMesh read_mesh(const std::string& path) { return read_mesh(path, nullptr); }
 
 }  // namespace ninety

@@ -1,7 +1,10 @@
 // read_mesh: loads a triangle mesh from an .obj, .ply or .off file (chosen by
 // the extension, case-insensitively), triangulating polygons on the way.
 #pragma once
+#include <cstddef>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "mesh/flat_mesh.h"
 
@@ -13,8 +16,17 @@ namespace ninety {
 // polygon, or a file with no faces.
 FlatMesh read_mesh(const std::string& path);
 
+// The same, also filling `face_lines` (when not null) with one entry per
+// triangle of the result: the 1-based line of the file face it came from
+// (all triangles of a split polygon share their polygon's line), or 0 when
+// lines mean nothing (binary PLY). Hand it to validate_mesh so its messages
+// can say "<path>:<line>: face ...".
+FlatMesh read_mesh(const std::string& path, std::vector<int32_t>* face_lines);
+
 // The same, from bytes already in memory; `path` picks the format and names
 // the source in error messages.
 FlatMesh read_mesh_buffer(const char* data, std::size_t size, const std::string& path);
+FlatMesh read_mesh_buffer(const char* data, std::size_t size, const std::string& path,
+                          std::vector<int32_t>* face_lines);
 
 }  // namespace ninety

@@ -41,8 +41,10 @@ void count_statements(const char* data, std::size_t size, std::size_t& vertices,
 
 }  // namespace
 
-FlatMesh read_obj_buffer(const char* data, std::size_t size, const std::string& path) {
+FlatMesh read_obj_buffer(const char* data, std::size_t size, const std::string& path,
+                         std::vector<int32_t>* face_lines) {
   FlatMesh mesh;
+  if (face_lines) face_lines->clear();
   {
     std::size_t vertices = 0, faces = 0;
     count_statements(data, size, vertices, faces);
@@ -50,6 +52,7 @@ FlatMesh read_obj_buffer(const char* data, std::size_t size, const std::string& 
     mesh.y.reserve(vertices);
     mesh.z.reserve(vertices);
     mesh.faces.reserve(3 * faces);  // exact for triangle meshes
+    if (face_lines) face_lines->reserve(faces);
   }
 
   std::vector<int32_t> corners;  // one polygon, 0-based
@@ -68,6 +71,8 @@ FlatMesh read_obj_buffer(const char* data, std::size_t size, const std::string& 
                         "vertex needs 3 coordinates (x y z), found " + std::to_string(k));
         if (status == TextCursor::Parse::malformed)
           throw_at_line(path, in.line, "malformed number '" + in.peek_token() + "' in vertex");
+        if (status == TextCursor::Parse::out_of_range)
+          throw_at_line(path, in.line, coordinate_out_of_range(in.peek_token()) + " in vertex");
         if (!std::isfinite(c[k]))
           throw_at_line(path, in.line, "vertex coordinate is NaN or infinite");
       }
@@ -113,6 +118,7 @@ FlatMesh read_obj_buffer(const char* data, std::size_t size, const std::string& 
         throw_at_line(path, in.line,
                       "face repeats vertex index " + std::to_string(written[repeat]));
       triangulate_polygon(mesh.x, mesh.y, mesh.z, corners.data(), corners.size(), mesh.faces);
+      record_face_lines(face_lines, mesh.num_faces(), in.line);
 
     } else if (!is_letter(keyword.front())) {
       throw_at_line(
@@ -126,11 +132,11 @@ FlatMesh read_obj_buffer(const char* data, std::size_t size, const std::string& 
   return mesh;
 }
 
-FlatMesh read_obj(std::istream& in, const std::string& path) {
+FlatMesh read_obj(std::istream& in, const std::string& path, std::vector<int32_t>* face_lines) {
   std::ostringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
-  return read_obj_buffer(text.data(), text.size(), path);
+  return read_obj_buffer(text.data(), text.size(), path, face_lines);
 }
 
 }  // namespace ninety

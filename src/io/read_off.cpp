@@ -33,9 +33,54 @@ int64_t parse_count(TextCursor& in, const std::string& path, const char* what) {
   return value;
 }
 
+// The rest of the line from p, up to a comment, for quoting in messages.
+std::string line_text(const char* p, const char* end) {
+  const char* q = p;
+  while (q < end && *q != '\n' && *q != '#') ++q;
+  while (q > p && TextCursor::is_space(q[-1])) --q;
+  std::string text(p, static_cast<std::size_t>(q - p));
+  if (text.size() > 40) text = text.substr(0, 40) + "...";
+  return text;
+}
+
+// Whether the line from p reads as an OFF face: a count n >= 3, then n
+// vertex indices in [0, vertex_count), then at most a colour (3 or 4
+// numbers). Used only to explain counts that disagree with the file.
+bool reads_as_face(const char* p, const char* end, int64_t vertex_count) {
+  TextCursor t(p, static_cast<std::size_t>(end - p));
+  int64_t n = 0;
+  if (t.parse_int(n) != TextCursor::Parse::ok || n < 3) return false;
+  for (int64_t k = 0; k < n; ++k) {
+    int64_t index = 0;
+    if (t.parse_int(index) != TextCursor::Parse::ok || index < 0 || index >= vertex_count)
+      return false;
+  }
+  int extra = 0;
+  for (double value = 0; !t.at_line_end(); ++extra)
+    if (t.parse_double(value) != TextCursor::Parse::ok) return false;
+  return extra == 0 || extra == 3 || extra == 4;
+}
+
+// Whether the line from p reads as a vertex and cannot be a face of any
+// size: at least 3 numbers, and not "n" followed by n indices (and maybe a
+// colour) -- as "2 0 1", a face that is too small, would be.
+bool reads_as_vertex(const char* p, const char* end) {
+  TextCursor t(p, static_cast<std::size_t>(end - p));
+  int64_t tokens = 0;
+  for (double value = 0; !t.at_line_end(); ++tokens)
+    if (t.parse_double(value) != TextCursor::Parse::ok) return false;
+  if (tokens < 3) return false;
+  TextCursor first(p, static_cast<std::size_t>(end - p));
+  int64_t n = 0;
+  if (first.parse_int(n) != TextCursor::Parse::ok || n < 0) return true;
+  return tokens != n + 1 && tokens != n + 4 && tokens != n + 5;
+}
+
 }  // namespace
 
-FlatMesh read_off_buffer(const char* data, std::size_t size, const std::string& path) {
+FlatMesh read_off_buffer(const char* data, std::size_t size, const std::string& path,
+                         std::vector<int32_t>* face_lines) {
+  if (face_lines) face_lines->clear();
   TextCursor in(data, size);
   skip_to_content(in);
   if (in.done()) throw_in_file(path, "no faces: the file is empty");
@@ -58,9 +103,14 @@ FlatMesh read_off_buffer(const char* data, std::size_t size, const std::string& 
   } else if (!is_number_start(*in.p)) {
     throw_at_line(path, in.line, "not an OFF file: header is '" + header + "'");
   }
+  const std::size_t counts_line = in.line;
   const int64_t vertex_count = parse_count(in, path, "vertices");
   const int64_t face_count = parse_count(in, path, "faces");
   in.next_line();  // the edge count, if any, means nothing to us
+  // "... declared by the counts line (line 2)": the counts line is where a
+  // file whose parts do not add up is usually wrong, so messages point at it.
+  const std::string declared =
+      " declared by the counts line (line " + std::to_string(counts_line) + ")";
 
   FlatMesh mesh;
   // Trust the counts only as far as the file could hold them (a vertex line
@@ -73,12 +123,28 @@ FlatMesh read_off_buffer(const char* data, std::size_t size, const std::string& 
   mesh.z.reserve(reserve_vertices);
   mesh.faces.reserve(3 * std::min(static_cast<std::size_t>(face_count), plausible));
 
+  // When the counts line overstates the vertices, the first face lines are
+  // read as vertices (a face line is numbers, like a vertex line). The last
+  // vertex lines that read as faces are remembered, to explain the failure
+  // (or the unused vertices) that follows.
+  int64_t face_like_from = -1;  // first of the trailing vertices that read as faces
+  std::size_t face_like_line = 0;
+  std::string face_like_text;
+  auto overstated_vertices = [&] {
+    return InputError(path + ":" + std::to_string(face_like_line) + ": expected vertex " +
+                      std::to_string(face_like_from + 1) + " of " + std::to_string(vertex_count) +
+                      declared + ", found a face line ('" + face_like_text + "')");
+  };
+
   for (int64_t v = 0; v < vertex_count; ++v, in.next_line()) {
     skip_to_content(in);
-    if (in.done())
+    if (in.done()) {
+      if (face_like_from >= 0) throw overstated_vertices();
       throw_at_line(path, in.line,
                     "file ends after " + std::to_string(v) + " of " + std::to_string(vertex_count) +
-                        " vertices");
+                        " vertices" + declared);
+    }
+    const char* line_start = in.p;
     double c[3];
     for (int k = 0; k < 3; ++k) {
       const auto status = in.parse_double(c[k]);
@@ -87,57 +153,100 @@ FlatMesh read_off_buffer(const char* data, std::size_t size, const std::string& 
                       "vertex needs 3 coordinates (x y z), found " + std::to_string(k));
       if (status == TextCursor::Parse::malformed)
         throw_at_line(path, in.line, "malformed number '" + in.peek_token() + "' in vertex");
+      if (status == TextCursor::Parse::out_of_range)
+        throw_at_line(path, in.line, coordinate_out_of_range(in.peek_token()) + " in vertex");
       if (!std::isfinite(c[k]))
         throw_at_line(path, in.line, "vertex coordinate is NaN or infinite");
+    }
+    // Plain vertex lines hold three numbers; only a longer one can be a face.
+    if (in.at_line_end() || !reads_as_face(line_start, in.end, vertex_count)) {
+      face_like_from = -1;
+    } else if (face_like_from < 0) {
+      face_like_from = v;
+      face_like_line = in.line;
+      face_like_text = line_text(line_start, in.end);
     }
     mesh.add_vertex(c[0], c[1], c[2]);
   }
 
+  // Every face error is made here, to explain it by the counts line when
+  // that is the likelier story.
+  int64_t f = 0;
+  const char* face_start = nullptr;
+  // Misread face lines are used by no face (the real faces only know the
+  // real vertices).
+  auto face_lines_misread = [&] {
+    return face_like_from >= 0 &&
+           std::none_of(mesh.faces.begin(), mesh.faces.end(),
+                        [&](int32_t index) { return index >= face_like_from; });
+  };
+  auto face_error = [&](const std::string& what) {
+    if (face_lines_misread()) return overstated_vertices();
+    const std::string at = path + ":" + std::to_string(in.line) + ": ";
+    if (f == 0 && face_start && reads_as_vertex(face_start, in.end))
+      return InputError(at + "expected face 1 of " + std::to_string(face_count) + declared +
+                        ", found a vertex line ('" + line_text(face_start, in.end) +
+                        "'); the counts line declared only " + std::to_string(vertex_count) +
+                        " vertices");
+    return InputError(at + what);
+  };
+
+  if (face_lines) face_lines->reserve(std::min(static_cast<std::size_t>(face_count), plausible));
   std::vector<int32_t> corners;
-  for (int64_t f = 0; f < face_count; ++f, in.next_line()) {
+  for (; f < face_count; ++f, in.next_line()) {
     skip_to_content(in);
+    face_start = in.done() ? nullptr : in.p;
     if (in.done())
-      throw_at_line(
-          path, in.line,
-          "file ends after " + std::to_string(f) + " of " + std::to_string(face_count) + " faces");
+      throw face_error("file ends after " + std::to_string(f) + " of " +
+                       std::to_string(face_count) + " faces" + declared);
     int64_t n = 0;
     if (in.parse_int(n) != TextCursor::Parse::ok || n < 0)
-      throw_at_line(path, in.line, "malformed face vertex count '" + in.peek_token() + "'");
-    if (n < 3)
-      throw_at_line(path, in.line,
-                    "face has " + std::to_string(n) + " vertices (at least 3 needed)");
+      throw face_error("malformed face vertex count '" + in.peek_token() + "'");
+    if (n < 3) throw face_error("face has " + std::to_string(n) + " vertices (at least 3 needed)");
     corners.clear();
     for (int64_t k = 0; k < n; ++k) {
       int64_t index = 0;
       const auto status = in.parse_int(index);
       if (status == TextCursor::Parse::missing)
-        throw_at_line(
-            path, in.line,
-            "face lists " + std::to_string(k) + " of its " + std::to_string(n) + " vertex indices");
-      if (status == TextCursor::Parse::malformed)
-        throw_at_line(path, in.line, "malformed face index '" + in.peek_token() + "'");
+        throw face_error("face lists " + std::to_string(k) + " of its " + std::to_string(n) +
+                         " vertex indices");
+      if (status != TextCursor::Parse::ok)
+        throw face_error("malformed face index '" + in.peek_token() + "'");
       if (index < 0 || index >= vertex_count)
-        throw_at_line(path, in.line,
-                      "vertex index " + std::to_string(index) + " out of range (" +
-                          std::to_string(vertex_count) + " vertices)");
+        throw face_error("vertex index " + std::to_string(index) + " out of range (" +
+                         std::to_string(vertex_count) + " vertices)");
       corners.push_back(static_cast<int32_t>(index));
     }
     // A colour may follow the indices; ignored.
     const std::size_t repeat = first_repeated_corner(corners.data(), corners.size());
     if (repeat != corners.size())
-      throw_at_line(path, in.line, "face repeats vertex index " + std::to_string(corners[repeat]));
+      throw face_error("face repeats vertex index " + std::to_string(corners[repeat]));
     triangulate_polygon(mesh.x, mesh.y, mesh.z, corners.data(), corners.size(), mesh.faces);
+    record_face_lines(face_lines, mesh.num_faces(), in.line);
   }
+
+  // Even when the faces did not run out (the counts line also understated
+  // them), unused vertices that read as faces betray the overstated count.
+  if (face_lines_misread()) throw overstated_vertices();
+
+  // Anything after the last declared face means the counts line understates
+  // the faces (or the vertices): refuse rather than drop it.
+  skip_to_content(in);
+  if (!in.done())
+    throw_at_line(path, in.line,
+                  "unexpected data after the last face ('" + line_text(in.p, in.end) +
+                      "'): the counts line (line " + std::to_string(counts_line) + ") declared " +
+                      std::to_string(face_count) + " faces");
 
   if (mesh.num_faces() == 0) throw_in_file(path, "no faces: the mesh is empty");
   return mesh;
 }
 
-FlatMesh read_off(std::istream& in, const std::string& path) {
+FlatMesh read_off(std::istream& in, const std::string& path, std::vector<int32_t>* face_lines) {
   std::ostringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
-  return read_off_buffer(text.data(), text.size(), path);
+  return read_off_buffer(text.data(), text.size(), path, face_lines);
 }
 
 }  // namespace ninety

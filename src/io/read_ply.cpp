@@ -179,6 +179,9 @@ class BinaryReader {
     return 0;
   }
 
+  // The line the next element starts on: none in a binary body.
+  std::size_t next_line_number() const { return 0; }
+
   void skip(Scalar t, std::size_t count, const Place& place) {
     const std::size_t n = scalar_size(t) * count;
     if (static_cast<std::size_t>(end_ - p_) < n) truncated(place);
@@ -217,9 +220,21 @@ class AsciiReader {
                        std::to_string(place.element->count) + " " + place.element->name +
                        " elements)");
     double value = 0;
-    if (in_.parse_double(value) != TextCursor::Parse::ok)
+    const auto status = in_.parse_double(value);
+    if (status == TextCursor::Parse::out_of_range)
+      throw InputError(where(place) + (place.element->name == "vertex"
+                                           ? coordinate_out_of_range(in_.peek_token())
+                                           : "number out of range of a double (infinite): '" +
+                                                 in_.peek_token() + "'"));
+    if (status != TextCursor::Parse::ok)
       throw InputError(where(place) + "malformed number '" + in_.peek_token() + "'");
     return value;
+  }
+
+  // The line the next element starts on (past blank lines and comments).
+  std::size_t next_line_number() {
+    in_.skip_space_and_comments();
+    return in_.line;
   }
 
   void skip(Scalar t, std::size_t count, const Place& place) {
@@ -239,7 +254,7 @@ int64_t as_integer(double value) {
 
 template <class Reader>
 void read_body(Reader& reader, const Header& header, std::size_t body_size, const std::string& path,
-               FlatMesh& mesh) {
+               FlatMesh& mesh, std::vector<int32_t>* face_lines) {
   const Element* vertex_element = nullptr;
   for (const Element& e : header.elements)
     if (e.name == "vertex") vertex_element = &e;
@@ -252,6 +267,7 @@ void read_body(Reader& reader, const Header& header, std::size_t body_size, cons
   // are positions to triangulate them with.
   std::vector<int32_t> pending_corners;
   std::vector<std::size_t> pending_sizes;
+  std::vector<std::size_t> pending_lines;
   bool vertices_read = false;
 
   std::vector<int32_t> corners;
@@ -300,11 +316,14 @@ void read_body(Reader& reader, const Header& header, std::size_t body_size, cons
         mesh.add_vertex(c[0], c[1], c[2]);
       }
       vertices_read = true;
-      for (std::size_t i = 0, offset = 0; i < pending_sizes.size(); offset += pending_sizes[i++])
+      for (std::size_t i = 0, offset = 0; i < pending_sizes.size(); offset += pending_sizes[i++]) {
         triangulate_polygon(mesh.x, mesh.y, mesh.z, pending_corners.data() + offset,
                             pending_sizes[i], mesh.faces);
+        record_face_lines(face_lines, mesh.num_faces(), pending_lines[i]);
+      }
       pending_corners = {};
       pending_sizes = {};
+      pending_lines = {};
 
     } else if (element.name == "face") {
       int indices = -1;
@@ -321,6 +340,7 @@ void read_body(Reader& reader, const Header& header, std::size_t body_size, cons
                          3 * std::min(static_cast<std::size_t>(element.count), body_size / 4 + 1));
       for (int64_t f = 0; f < element.count; ++f) {
         place.index = f;
+        const std::size_t line = reader.next_line_number();
         for (std::size_t i = 0; i < n_props; ++i) {
           const Property& p = element.properties[i];
           if (!p.is_list) {
@@ -355,9 +375,11 @@ void read_body(Reader& reader, const Header& header, std::size_t body_size, cons
                              std::to_string(corners[repeat]));
           if (vertices_read || corners.size() == 3) {
             triangulate_polygon(mesh.x, mesh.y, mesh.z, corners.data(), corners.size(), mesh.faces);
+            record_face_lines(face_lines, mesh.num_faces(), line);
           } else {
             pending_corners.insert(pending_corners.end(), corners.begin(), corners.end());
             pending_sizes.push_back(corners.size());
+            pending_lines.push_back(line);
           }
         }
       }
@@ -388,28 +410,30 @@ bool host_is_little_endian() {
 
 }  // namespace
 
-FlatMesh read_ply_buffer(const char* data, std::size_t size, const std::string& path) {
+FlatMesh read_ply_buffer(const char* data, std::size_t size, const std::string& path,
+                         std::vector<int32_t>* face_lines) {
+  if (face_lines) face_lines->clear();
   const Header header = parse_header(data, size, path);
   FlatMesh mesh;
   const char* body = data + header.body_offset;
   const char* end = data + size;
   if (header.encoding == Encoding::ascii) {
     AsciiReader reader(body, end, header.body_line);
-    read_body(reader, header, static_cast<std::size_t>(end - body), path, mesh);
+    read_body(reader, header, static_cast<std::size_t>(end - body), path, mesh, face_lines);
   } else {
     const bool file_little = header.encoding == Encoding::little_endian;
     BinaryReader reader(body, end, file_little != host_is_little_endian());
-    read_body(reader, header, static_cast<std::size_t>(end - body), path, mesh);
+    read_body(reader, header, static_cast<std::size_t>(end - body), path, mesh, face_lines);
   }
   if (mesh.num_faces() == 0) throw_in_file(path, "no faces: the mesh is empty");
   return mesh;
 }
 
-FlatMesh read_ply(std::istream& in, const std::string& path) {
+FlatMesh read_ply(std::istream& in, const std::string& path, std::vector<int32_t>* face_lines) {
   std::ostringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
-  return read_ply_buffer(text.data(), text.size(), path);
+  return read_ply_buffer(text.data(), text.size(), path, face_lines);
 }
 
 }  // namespace ninety

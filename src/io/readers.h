@@ -10,20 +10,32 @@
 #include <cstdint>
 #include <istream>
 #include <string>
+#include <vector>
 
 #include "mesh/flat_mesh.h"
 #include "mesh/input_error.h"
 
 namespace ninety {
 
-FlatMesh read_obj_buffer(const char* data, std::size_t size, const std::string& path);
-FlatMesh read_ply_buffer(const char* data, std::size_t size, const std::string& path);
-FlatMesh read_off_buffer(const char* data, std::size_t size, const std::string& path);
+//
+// When `face_lines` is given it is filled with one entry per triangle of the
+// result: the 1-based line of the file face it came from (every triangle of
+// a split polygon gets the polygon's line), or 0 where lines mean nothing
+// (binary PLY).
+FlatMesh read_obj_buffer(const char* data, std::size_t size, const std::string& path,
+                         std::vector<int32_t>* face_lines = nullptr);
+FlatMesh read_ply_buffer(const char* data, std::size_t size, const std::string& path,
+                         std::vector<int32_t>* face_lines = nullptr);
+FlatMesh read_off_buffer(const char* data, std::size_t size, const std::string& path,
+                         std::vector<int32_t>* face_lines = nullptr);
 
 // Stream front ends: slurp the stream, then parse the buffer.
-FlatMesh read_obj(std::istream& in, const std::string& path);
-FlatMesh read_ply(std::istream& in, const std::string& path);
-FlatMesh read_off(std::istream& in, const std::string& path);
+FlatMesh read_obj(std::istream& in, const std::string& path,
+                  std::vector<int32_t>* face_lines = nullptr);
+FlatMesh read_ply(std::istream& in, const std::string& path,
+                  std::vector<int32_t>* face_lines = nullptr);
+FlatMesh read_off(std::istream& in, const std::string& path,
+                  std::vector<int32_t>* face_lines = nullptr);
 
 // The whole file as bytes; throws InputError "<path>: cannot read file: ..."
 std::string read_whole_file(const std::string& path);
@@ -37,6 +49,23 @@ std::string read_whole_file(const std::string& path);
 // "<path>: <what>" -- for errors that belong to the whole file.
 [[noreturn]] inline void throw_in_file(const std::string& path, const std::string& what) {
   throw InputError(path + ": " + what);
+}
+
+// Gives `line` to the triangles a reader has appended since it last called
+// this, i.e. grows `face_lines` to `num_faces` entries (a line past 2^31 - 1
+// is recorded as unknown, 0). No-op without `face_lines`.
+inline void record_face_lines(std::vector<int32_t>* face_lines, std::size_t num_faces,
+                              std::size_t line) {
+  if (!face_lines) return;
+  const int32_t value =
+      line <= static_cast<std::size_t>(INT32_MAX) ? static_cast<int32_t>(line) : 0;
+  face_lines->resize(num_faces, value);
+}
+
+// The message for a coordinate that parsed as a number too large for a
+// double, naming the token as the file spells it.
+inline std::string coordinate_out_of_range(const std::string& token) {
+  return "coordinate out of range of a double (infinite): '" + token + "'";
 }
 
 // Position of the first corner that repeats an earlier corner of the same

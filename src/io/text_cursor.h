@@ -16,7 +16,9 @@ struct TextCursor {
   const char* end;
   std::size_t line = 1;
 
-  enum class Parse { ok, missing, malformed };
+  // out_of_range: a well-formed number too large for a double (1e999);
+  // only parse_double returns it.
+  enum class Parse { ok, missing, malformed, out_of_range };
 
   TextCursor(const char* data, std::size_t size) : p(data), end(data + size) {}
 
@@ -95,15 +97,54 @@ struct TextCursor {
 
   // Parses a double at the cursor on this line. from_chars also accepts
   // "nan" and "inf"; callers check finiteness to name that error properly.
+  // A number too small for a double (1e-999) reads as zero of its sign, the
+  // nearest double, as strtod has it; one too large is out_of_range.
   Parse parse_double(double& value) {
     if (at_line_end()) return Parse::missing;
     const char* q = p;
     // from_chars rejects a leading '+', but files have them.
     if (*q == '+' && ++q < end && *q == '-') return Parse::malformed;
     const auto [ptr, ec] = std::from_chars(q, end, value);
-    if (ec != std::errc() || !at_token_boundary(ptr, nullptr)) return Parse::malformed;
+    if (!at_token_boundary(ptr, nullptr)) return Parse::malformed;
+    if (ec == std::errc::result_out_of_range) {
+      if (too_large(q, ptr)) return Parse::out_of_range;
+      value = *q == '-' ? -0.0 : 0.0;
+    } else if (ec != std::errc()) {
+      return Parse::malformed;
+    }
     p = ptr;
     return Parse::ok;
+  }
+
+  // For a decimal number [q, last) that from_chars found out of range:
+  // whether it is too large (rather than too small). Its magnitude is about
+  // 10^(digits before the point, or minus the zeros after it, plus the
+  // exponent), far from 10^0 either way.
+  static bool too_large(const char* q, const char* last) {
+    auto digit = [](char c) { return c >= '0' && c <= '9'; };
+    if (q < last && *q == '-') ++q;
+    int64_t scale = 0;  // integer digits after leading zeros, or -(leading fraction zeros)
+    bool nonzero = false;
+    for (; q < last && digit(*q); ++q)
+      if (nonzero || *q != '0') nonzero = true, ++scale;
+    if (q < last && *q == '.')
+      for (++q; q < last && digit(*q); ++q)
+        if (!nonzero) {
+          if (*q != '0')
+            nonzero = true;
+          else
+            --scale;
+        }
+    int64_t exponent = 0;
+    if (q < last && (*q == 'e' || *q == 'E')) {
+      ++q;
+      const bool negative = q < last && *q == '-';
+      if (q < last && (*q == '-' || *q == '+')) ++q;
+      for (; q < last && digit(*q); ++q)
+        if (exponent < 1000000000) exponent = exponent * 10 + (*q - '0');
+      if (negative) exponent = -exponent;
+    }
+    return scale + exponent > 0;
   }
 
   // Parses a 64-bit integer at the cursor on this line, the number ending at
