@@ -368,19 +368,31 @@ TEST_CASE("cli: infinite coordinate", "[cli]") {
   }
 }
 
+// Validation messages number faces and vertices from 1, and say so.
 TEST_CASE("cli: non-manifold edge", "[cli]") {
   Sandbox box;
-  // Three triangles on the edge between vertices 1 and 2 (0 and 1 zero-based).
+  // Three triangles on the edge between vertices 1 and 2.
   box.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n");
-  expect_refused(box, "remesh bad.obj -o out.obj --quiet", {"bad.obj", "edge (0, 1)", "3 faces", "non-manifold edge"});
+  expect_refused(box, "remesh bad.obj -o out.obj --quiet",
+                 {"bad.obj", "edge (1, 2)", "3 faces (1, 2 and 3", "non-manifold edge", "numbered from 1"});
 }
 
 TEST_CASE("cli: inconsistent orientation", "[cli]") {
   Sandbox box;
   // Both faces run 1 -> 2.
   box.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nf 1 2 3\nf 1 2 4\n");
-  expect_refused(box, "remesh bad.obj -o out.obj --quiet",
-                 {"bad.obj", "edge (0, 1)", "same direction", "faces 0 and 1", "inconsistent orientation"});
+  expect_refused(
+      box, "remesh bad.obj -o out.obj --quiet",
+      {"bad.obj", "edge (1, 2)", "same direction", "faces 1 and 2", "inconsistent orientation", "numbered from 1"});
+}
+
+TEST_CASE("cli: non-manifold vertex", "[cli]") {
+  Sandbox box;
+  // Two triangles touching only at vertex 1: a bow tie.
+  box.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv -1 0 0\nv -1 -1 0\nf 1 2 3\nf 1 4 5\n");
+  expect_refused(
+      box, "remesh bad.obj -o out.obj --quiet",
+      {"bad.obj", "vertex 1 joins 2 separate fans", "faces 1 and 2", "non-manifold vertex", "numbered from 1"});
 }
 
 TEST_CASE("cli: empty mesh", "[cli]") {
@@ -403,7 +415,8 @@ TEST_CASE("cli: zero-area face", "[cli]") {
   Sandbox box;
   // Three collinear vertices.
   box.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
-  expect_refused(box, "remesh bad.obj -o out.obj --quiet", {"bad.obj", "face 0", "zero area"});
+  expect_refused(box, "remesh bad.obj -o out.obj --quiet",
+                 {"bad.obj", "face 1 (vertices 1 2 3)", "zero area", "numbered from 1"});
 }
 
 TEST_CASE("cli: face with a repeated vertex", "[cli]") {

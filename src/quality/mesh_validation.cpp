@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "mesh/input_error.h"
 #include "quality/mesh_adjacency.h"
@@ -10,11 +11,16 @@
 namespace ninety {
 namespace {
 
+// Said once at the end of every message: the files number vertices from 1
+// (OBJ) or from 0 (OFF, PLY), so a bare "vertex 3" would be ambiguous.
+const char* const kFacesAndVertices = "faces and vertices numbered from 1";
+const char* const kVertices = "vertices numbered from 1";
+
 // Remembers the first occurrence of one kind of problem and how often it
 // occurs, so the message shows a concrete element and the extent.
 class Tally {
  public:
-  explicit Tally(const char* plural) : plural_(plural) {}
+  Tally(const char* plural, const char* note) : plural_(plural), note_(note) {}
 
   template <class Describe>
   void add(Describe&& describe) {
@@ -23,21 +29,71 @@ class Tally {
 
   void throw_if_any() const {
     if (count_ == 0) return;
-    std::string message = first_;
-    if (count_ > 1) message += " (" + std::to_string(count_) + " " + plural_ + " in all)";
-    throw InputError(message);
+    std::string message = first_ + " (";
+    if (count_ > 1) message += std::to_string(count_) + " " + plural_ + " in all; ";
+    throw InputError(message + note_ + ")");
   }
 
  private:
   const char* plural_;
+  const char* note_;
   std::size_t count_ = 0;
   std::string first_;
 };
 
-std::string face_name(const FlatMesh& mesh, std::size_t f) {
-  return "face " + std::to_string(f) + " (vertices " + std::to_string(mesh.faces[3 * f]) + " " +
-         std::to_string(mesh.faces[3 * f + 1]) + " " + std::to_string(mesh.faces[3 * f + 2]) + ")";
+// 1-based numbers, as messages show them.
+std::string number(std::size_t zero_based) { return std::to_string(zero_based + 1); }
+std::string number(int32_t zero_based) { return std::to_string(int64_t{zero_based} + 1); }
+
+// "1", "1 and 2", "1, 2 and 3"; "1, 2, ..." when `more` says the list was cut.
+std::string join(const std::vector<std::string>& items, bool more = false) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    out += (i == 0 ? "" : !more && i + 1 == items.size() ? " and " : ", ") + items[i];
+  return more ? out + ", ..." : out;
 }
+
+// Message pieces that know where each face came from.
+class Describer {
+ public:
+  Describer(const FlatMesh& mesh, const std::string& source, const std::vector<int32_t>* lines)
+      : mesh_(mesh), source_(source), lines_(lines) {}
+
+  int32_t line(std::size_t f) const {
+    return lines_ && f < lines_->size() && (*lines_)[f] > 0 ? (*lines_)[f] : 0;
+  }
+
+  // "<source>:<line>: " for face f when its line is known, else "<source>: ".
+  std::string at(std::size_t f) const {
+    const int32_t l = line(f);
+    return l > 0 ? source_ + ":" + std::to_string(l) + ": " : source_ + ": ";
+  }
+  std::string at_file() const { return source_ + ": "; }
+
+  // "face 12 (vertices 3 7 9)"
+  std::string face(std::size_t f) const {
+    return "face " + number(f) + " (vertices " + number(mesh_.faces[3 * f]) + " " +
+           number(mesh_.faces[3 * f + 1]) + " " + number(mesh_.faces[3 * f + 2]) + ")";
+  }
+
+  // "faces 12 and 40" plus ", on lines 15 and 43" when every line is known.
+  std::string faces(const std::vector<std::size_t>& list, bool more, const char* word) const {
+    std::vector<std::string> numbers, lines;
+    for (std::size_t f : list) {
+      numbers.push_back(number(f));
+      if (line(f) > 0) lines.push_back(std::to_string(line(f)));
+    }
+    std::string out = word + join(numbers, more);
+    if (lines.size() == list.size())
+      out += std::string(", on line") + (lines.size() > 1 ? "s " : " ") + join(lines, more);
+    return out;
+  }
+
+ private:
+  const FlatMesh& mesh_;
+  const std::string& source_;
+  const std::vector<int32_t>* lines_;
+};
 
 double squared_bbox_diagonal(const FlatMesh& mesh) {
   if (mesh.num_vertices() == 0) return 0;
@@ -53,9 +109,46 @@ double squared_norm_of_cross(double ax, double ay, double az, double bx, double 
   return cx * cx + cy * cy + cz * cz;
 }
 
+// The first (lowest-numbered) face of each fan around vertex v, in
+// increasing order: faces at v belong to one fan when chained by edges at v.
+// For the message about a non-manifold vertex only, so it need not be fast.
+std::vector<std::size_t> fan_firsts(const FlatMesh& mesh, const VertexCorners& adjacency,
+                                    int32_t v) {
+  const uint32_t begin = adjacency.offsets[static_cast<std::size_t>(v)];
+  const uint32_t end = adjacency.offsets[static_cast<std::size_t>(v) + 1];
+  std::vector<std::size_t> parent(end - begin);
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  auto find = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  std::vector<std::pair<int32_t, std::size_t>> spokes;  // (other vertex, local face)
+  for (uint32_t i = begin; i < end; ++i) {
+    const std::size_t face = adjacency.corners[i] / 3;
+    for (int k = 0; k < 3; ++k)
+      if (mesh.faces[3 * face + k] != v) spokes.push_back({mesh.faces[3 * face + k], i - begin});
+  }
+  std::sort(spokes.begin(), spokes.end());
+  for (std::size_t i = 1; i < spokes.size(); ++i)
+    if (spokes[i].first == spokes[i - 1].first) {
+      const std::size_t a = find(spokes[i].second), b = find(spokes[i - 1].second);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);  // the root stays the first face
+    }
+  std::vector<std::size_t> firsts;
+  for (std::size_t i = 0; i < parent.size(); ++i)
+    if (find(i) == i) firsts.push_back(adjacency.corners[begin + i] / 3);
+  return firsts;
+}
+
 }  // namespace
 
 void validate_mesh(const FlatMesh& mesh, const std::string& source) {
+  validate_mesh(mesh, source, nullptr);
+}
+
+void validate_mesh(const FlatMesh& mesh, const std::string& source,
+                   const std::vector<int32_t>* face_lines) {
+  const Describer say(mesh, source, face_lines);
   const std::size_t n = mesh.num_vertices();
   if (mesh.y.size() != n || mesh.z.size() != n)
     throw InputError(source + ": coordinate arrays differ in length");
@@ -63,28 +156,28 @@ void validate_mesh(const FlatMesh& mesh, const std::string& source) {
     throw InputError(source + ": face array length is not a multiple of 3");
   if (mesh.num_faces() == 0) throw InputError(source + ": mesh has no faces");
 
-  Tally not_finite("vertices with NaN or infinite coordinates");
+  Tally not_finite("vertices with NaN or infinite coordinates", kVertices);
   for (std::size_t v = 0; v < n; ++v)
     if (!std::isfinite(mesh.x[v]) || !std::isfinite(mesh.y[v]) || !std::isfinite(mesh.z[v]))
       not_finite.add([&] {
-        return source + ": vertex " + std::to_string(v) + ": coordinate is NaN or infinite";
+        return say.at_file() + "vertex " + number(v) + ": coordinate is NaN or infinite";
       });
   not_finite.throw_if_any();
 
-  Tally out_of_range("faces with out-of-range indices");
-  Tally repeated("faces with a repeated vertex");
+  Tally out_of_range("faces with out-of-range indices", kFacesAndVertices);
+  Tally repeated("faces with a repeated vertex", kFacesAndVertices);
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
     const int32_t* c = &mesh.faces[3 * f];
     for (int k = 0; k < 3; ++k)
       if (c[k] < 0 || static_cast<std::size_t>(c[k]) >= n) {
         out_of_range.add([&] {
-          return source + ": " + face_name(mesh, f) + ": vertex index " + std::to_string(c[k]) +
-                 " out of range (" + std::to_string(n) + " vertices)";
+          return say.at(f) + say.face(f) + ": vertex " + number(c[k]) + " out of range (" +
+                 std::to_string(n) + " vertices)";
         });
         break;
       }
     if (c[0] == c[1] || c[1] == c[2] || c[2] == c[0])
-      repeated.add([&] { return source + ": " + face_name(mesh, f) + ": repeated vertex"; });
+      repeated.add([&] { return say.at(f) + say.face(f) + ": repeated vertex"; });
   }
   out_of_range.throw_if_any();
   repeated.throw_if_any();
@@ -94,7 +187,7 @@ void validate_mesh(const FlatMesh& mesh, const std::string& source) {
   // (two edges parallel in floating point) also counts, as it would break
   // every angle-based pass downstream; it shows as a zero cross product.
   const double area_floor = kZeroAreaRelative * squared_bbox_diagonal(mesh);
-  Tally zero_area("zero-area faces");
+  Tally zero_area("zero-area faces", kFacesAndVertices);
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
     const std::size_t a = static_cast<std::size_t>(mesh.faces[3 * f]);
     const std::size_t b = static_cast<std::size_t>(mesh.faces[3 * f + 1]);
@@ -110,34 +203,31 @@ void validate_mesh(const FlatMesh& mesh, const std::string& source) {
     const double at_c = squared_norm_of_cross(cax, cay, caz, bcx, bcy, bcz);
     const double area = 0.5 * std::sqrt(at_a);
     if (area <= area_floor || at_a == 0 || at_b == 0 || at_c == 0)
-      zero_area.add([&] { return source + ": " + face_name(mesh, f) + ": zero area"; });
+      zero_area.add([&] { return say.at(f) + say.face(f) + ": zero area"; });
   }
   zero_area.throw_if_any();
 
   const VertexCorners adjacency = build_vertex_corners(mesh);
-  Tally non_manifold_edges("non-manifold edges");
-  Tally inconsistent_edges("inconsistently oriented edges");
-  Tally non_manifold_vertices("non-manifold vertices");
+  Tally non_manifold_edges("non-manifold edges", kFacesAndVertices);
+  Tally inconsistent_edges("inconsistently oriented edges", kFacesAndVertices);
+  Tally non_manifold_vertices("non-manifold vertices", kFacesAndVertices);
   walk_vertex_stars(
       mesh, adjacency,
       [&](int32_t u, int32_t v, const EdgeUse* uses, std::size_t count) {
         // Built only for the first offender: this runs for every edge.
-        auto edge = [&] {
-          return source + ": edge (" + std::to_string(u) + ", " + std::to_string(v) + ")";
-        };
+        auto edge = [&] { return "edge (" + number(u) + ", " + number(v) + ")"; };
         if (count > 2) {
           non_manifold_edges.add([&] {
-            std::string list;
-            for (std::size_t i = 0; i < count && i < 8; ++i)
-              list += (i ? ", " : "") + std::to_string(uses[i].face);
-            if (count > 8) list += ", ...";
-            return edge() + " is shared by " + std::to_string(count) + " faces (" + list +
-                   "): non-manifold edge";
+            std::vector<std::size_t> list;
+            for (std::size_t i = 0; i < count && i < 8; ++i) list.push_back(uses[i].face);
+            // The third face is the one too many.
+            return say.at(uses[2].face) + edge() + " is shared by " + std::to_string(count) +
+                   " faces (" + say.faces(list, count > 8, "") + "): non-manifold edge";
           });
         } else if (count == 2 && uses[0].forward == uses[1].forward) {
           inconsistent_edges.add([&] {
-            return edge() + " is used in the same direction by faces " +
-                   std::to_string(uses[0].face) + " and " + std::to_string(uses[1].face) +
+            return say.at(uses[1].face) + edge() + " is used in the same direction by " +
+                   say.faces({uses[0].face, uses[1].face}, false, "faces ") +
                    ": inconsistent orientation";
           });
         }
@@ -145,8 +235,13 @@ void validate_mesh(const FlatMesh& mesh, const std::string& source) {
       [&](int32_t v, std::size_t fans) {
         if (fans > 1)
           non_manifold_vertices.add([&] {
-            return source + ": vertex " + std::to_string(v) + " joins " + std::to_string(fans) +
-                   " separate fans of faces: non-manifold vertex";
+            std::vector<std::size_t> firsts = fan_firsts(mesh, adjacency, v);
+            const bool more = firsts.size() > 4;
+            if (more) firsts.resize(4);
+            // The second fan's first face is where the pinch shows.
+            return say.at(firsts[firsts.size() > 1 ? 1 : 0]) + "vertex " + number(v) + " joins " +
+                   std::to_string(fans) + " separate fans of faces (" +
+                   say.faces(firsts, more, "through faces ") + "): non-manifold vertex";
           });
       });
   non_manifold_edges.throw_if_any();
