@@ -62,10 +62,13 @@ SampleResult throw_darts(const SampleDomain& domain, const std::vector<Vec3>& se
       consider(point_in_piece(pool, i, rng));
     }
     if (successes >= options.successes || level == options.levels) break;
+    // Without an exclusion test, splitting would not change where darts land.
+    if (!prune && pool.arity == 3) continue;
 
     // Refine: split every piece, drop children no point of which can be acceptable.
     children.clear();
     children.arity = pool.arity;
+    children.points.reserve(pool.points.size() * 4);
     for (std::size_t i = 0; i < pool.size(); ++i) {
       const Vec3* p = &pool.points[i * static_cast<std::size_t>(pool.arity)];
       if (pool.arity == 2) {

@@ -67,6 +67,9 @@ bool resample_closed_void(OperatorContext& ctx, const VoidRegion& region, Accept
 // `wide` adds larger voids for triangles that resisted the small ones.
 std::vector<std::array<int32_t, 2>> ejection_pairs(const CornerMesh& mesh, int32_t t, bool wide);
 std::vector<std::vector<int32_t>> injection_face_sets(const CornerMesh& mesh, int32_t t, bool wide);
+// Random non-worsening relocations of the vertices around bad triangle t;
+// returns how many moved. Used by the engine on triangles that resist.
+int shake_neighbourhood(OperatorContext& ctx, int32_t t, RandomStream& rng);
 // The triangle's corner with the largest angle.
 int32_t largest_angle_corner(const CornerMesh& mesh, int32_t t);
 

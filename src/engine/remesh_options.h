@@ -20,6 +20,7 @@ struct RemeshOptions {
   bool quiet = false;             // no progress line on stderr
   SamplerOptions sampler;
   int stuck_rounds_before_relaxing = 2;  // rounds without progress before partial-improvement mode
+  int stuck_rounds_before_shaking = 4;   // then random non-worsening moves around survivors
   double vertex_budget = 0.04;  // ejections stop below (1 - b), injections above (1 + b) times the input's vertices
 };
 

@@ -130,6 +130,13 @@ PassResult Remesher::run_pass(Operator op) {
       ctx.mode = AcceptMode::Improving;
       ok = apply_operator(op, ctx, t, rng);
     }
+    // Still stuck after several fruitless rounds: change the neighbourhood
+    // without making anything worse, so the next passes see a new problem.
+    if (!ok && state_.effort >= options_.stuck_rounds_before_shaking && mesh_.face_alive(t)) {
+      ctx.mode = AcceptMode::Strict;
+      shake_neighbourhood(ctx, t, rng);
+      ok = mesh_.face_alive(t) && smallest_cosine(mesh_, t) >= cos_bad;
+    }
     if (ok) ++result.counters.successes;
   }
   report_.darts += ctx.darts;

@@ -27,8 +27,9 @@ FlatMesh generate_kind(const std::string& kind, std::size_t size, uint64_t seed,
   if (kind == "subdivide") {
     const std::string in = args.text("input", "");
     if (in.empty()) throw InputError("gen subdivide needs --input MESH");
-    FlatMesh mesh = read_mesh(in);
-    validate_mesh(mesh, in);
+    std::vector<int32_t> face_lines;
+    FlatMesh mesh = read_mesh(in, &face_lines);
+    validate_mesh(mesh, in, &face_lines);
     int levels = 0;
     while (static_cast<double>(mesh.num_faces()) * std::pow(4.0, levels) < target * 0.75) ++levels;
     return generate::subdivide_midpoint(mesh, levels);

@@ -1,5 +1,7 @@
 // `ninety remesh IN -o OUT ...`: makes a mesh non-obtuse (see README.md).
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <string>
 
@@ -13,6 +15,21 @@
 #include "report_json.h"
 
 namespace ninety::cli {
+
+namespace {
+
+// Refuses, before any work is done, an output the run could not write.
+void check_output_target(const std::string& path, bool is_mesh) {
+  namespace fs = std::filesystem;
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (is_mesh && ext != ".obj" && ext != ".ply" && ext != ".off")
+    throw InputError(path + ": unknown mesh file extension '" + ext + "' for the output (use .obj, .ply or .off)");
+  const fs::path dir = fs::path(path).parent_path();
+  if (!dir.empty() && !fs::is_directory(dir)) throw InputError(path + ": cannot write: no such file or directory '" + dir.string() + "'");
+}
+
+}  // namespace
 
 int remesh_command(int argc, char** argv) {
   Arguments args(argc, argv, 2,
@@ -36,12 +53,17 @@ int remesh_command(int argc, char** argv) {
   opt.quiet = args.has("quiet");
   opt.stuck_rounds_before_relaxing = static_cast<int>(args.integer("relax-after", opt.stuck_rounds_before_relaxing, 0, 1000));
   const std::string schedule_name = args.text("schedule", "fixed");
+  if (schedule_name != "fixed" && schedule_name != "random")
+    throw InputError("option --schedule: unknown schedule '" + schedule_name + "' (fixed or random)");
   const std::string report_path = args.text("report", "");
 
   check_output_differs_from_input(in, out);
   if (!report_path.empty()) check_output_differs_from_input(in, report_path);
-  FlatMesh input = read_mesh(in);
-  validate_mesh(input, in);
+  check_output_target(out, true);
+  if (!report_path.empty()) check_output_target(report_path, false);
+  std::vector<int32_t> face_lines;
+  FlatMesh input = read_mesh(in, &face_lines);
+  validate_mesh(input, in, &face_lines);
 
   Remesher remesher(input, opt);
   if (!opt.quiet)

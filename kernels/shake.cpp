@@ -1,0 +1,43 @@
+// Shaking: random non-worsening relocations of the vertices around a bad
+// triangle that resisted every operator. Each move keeps the quality contract
+// (no new obtuse triangle, no angle below the floor, the largest angle not
+// up), so the mesh never gets worse, while the configuration around the
+// triangle changes and the operators get a fresh chance.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "kernels/operator.h"
+
+namespace ninety {
+
+int shake_neighbourhood(OperatorContext& ctx, int32_t t, RandomStream& rng) {
+  CornerMesh& mesh = ctx.mesh;
+  if (!mesh.face_alive(t)) return 0;
+  // The triangle's vertices and their neighbours, in a fixed order.
+  std::vector<int32_t> vertices, corners;
+  for (int k = 0; k < 3; ++k) {
+    const int32_t v = mesh.V[3 * t + k];
+    vertices.push_back(v);
+    mesh.corners_around(v, corners);
+    for (int32_t c : corners) vertices.push_back(mesh.V[CornerMesh::next(c)]);
+  }
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  int moved = 0;
+  for (int32_t v : vertices) {
+    if (!mesh.vertex_alive(v) || mesh.is_boundary_vertex(v)) continue;
+    // Aim at a random point around the vertex; the nearest acceptable wins.
+    const Vec3 p = position(mesh, v);
+    std::vector<int32_t> corners_v;
+    mesh.corners_around(v, corners_v);
+    double reach = 0;
+    for (int32_t c : corners_v) reach = std::max(reach, norm(position(mesh, mesh.V[CornerMesh::next(c)]) - p));
+    const Vec3 target = p + (0.5 * reach) * Vec3{rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5};
+    Preference prefer = [&](Vec3 q) { return -norm(q - target); };
+    if (relocate_vertex(ctx, v, AcceptMode::NonWorsening, rng, prefer)) ++moved;
+  }
+  return moved;
+}
+
+}  // namespace ninety
