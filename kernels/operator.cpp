@@ -99,7 +99,7 @@ bool apply_operator(Operator op, OperatorContext& ctx, int32_t t, RandomStream& 
     case Operator::Injection:
       for (const auto& faces : injection_face_sets(mesh, t, ctx.wide_voids))
         if (inject_into(ctx, faces, ctx.mode, rng)) return true;
-      return false;
+      return inject_on_boundary_of(ctx, t, ctx.mode, rng);
     case Operator::AttractorEjection:
       for (auto [u, v] : ejection_pairs(mesh, t, ctx.wide_voids)) {
         if (!mesh.face_alive(t)) return true;

@@ -61,6 +61,10 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
                      const Preference& preference = nullptr);
 bool eject_edge(OperatorContext& ctx, int32_t u, int32_t v, AcceptMode mode, RandomStream& rng);
 bool inject_into(OperatorContext& ctx, const std::vector<int32_t>& faces, AcceptMode mode, RandomStream& rng);
+// A new vertex on a boundary edge (a, b) of the void `faces` / of triangle t.
+bool inject_on_boundary(OperatorContext& ctx, const std::vector<int32_t>& faces, int32_t a, int32_t b,
+                        AcceptMode mode, RandomStream& rng);
+bool inject_on_boundary_of(OperatorContext& ctx, int32_t t, AcceptMode mode, RandomStream& rng);
 // The void-filling step shared by ejection and injection.
 bool resample_closed_void(OperatorContext& ctx, const VoidRegion& region, AcceptMode mode, RandomStream& rng);
 // The candidate voids of each operator for a bad triangle.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "kernels/boundary_path.h"
 #include "kernels/operator.h"
 #include "kernels/surface_domain.h"
 
@@ -14,31 +15,6 @@ namespace ninety {
 namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
-
-// The input boundary path from `from` to `to` (working boundary vertices),
-// as segment pieces, with the input segment of each piece.
-bool boundary_path(const OperatorContext& ctx, int32_t from, int32_t to, SampleDomain& pieces,
-                   std::vector<int32_t>& piece_segment) {
-  const auto& seg = ctx.surface.boundary_segments();
-  const auto& track = ctx.boundary;
-  int32_t s = track.segment_of_vertex[from];
-  const int32_t last = track.segment_of_vertex[to];
-  if (s < 0 || last < 0) return false;
-  pieces.arity = 2;
-  pieces.clear();
-  piece_segment.clear();
-  Vec3 start = position(ctx.mesh, from);
-  for (int steps = 0; steps < 64; ++steps) {
-    Vec3 end = (s == last) ? position(ctx.mesh, to) : ctx.surface.vertex(seg[2 * s + 1]);
-    pieces.points.insert(pieces.points.end(), {start, end});
-    piece_segment.push_back(s);
-    if (s == last) return true;
-    s = track.next_segment[s];
-    if (s < 0) return false;
-    start = ctx.surface.vertex(seg[2 * s]);
-  }
-  return false;
-}
 
 bool relocate_boundary_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStream& rng,
                               const Preference& preference) {
@@ -79,20 +55,10 @@ bool relocate_boundary_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, 
   SampleResult r = throw_darts(pieces, {}, ctx.sampler, rng, score, nullptr);
   ctx.darts += r.darts;
   if (!r.found) return false;
-  // The piece the point came from names its input segment.
-  int32_t best_piece = 0;
-  double best_d = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < piece_segment.size(); ++i) {
-    double d = norm(closest_point_on_segment(r.point, pieces.points[2 * i], pieces.points[2 * i + 1]) - r.point);
-    if (d < best_d) {
-      best_d = d;
-      best_piece = static_cast<int32_t>(i);
-    }
-  }
   mesh.x[v] = r.point.x;
   mesh.y[v] = r.point.y;
   mesh.z[v] = r.point.z;
-  track.segment_of_vertex[v] = piece_segment[best_piece];
+  track.segment_of_vertex[v] = segment_under(pieces, piece_segment, r.point);
   return true;
 }
 
