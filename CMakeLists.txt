@@ -39,10 +39,18 @@ target_include_directories(ninety_generate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/to
 target_link_libraries(ninety_generate PUBLIC ninety_engine)
 target_compile_options(ninety_generate PRIVATE ${NINETY_WARNINGS})
 
+# Learned operator scheduling: the MDP over the engine, the nets, the
+# learners, policy files (depends on the engine, never the reverse).
+file(GLOB NINETY_RL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rl/*.cpp)
+add_library(ninety_rl STATIC ${NINETY_RL_SOURCES})
+target_include_directories(ninety_rl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ninety_rl PUBLIC ninety_engine)
+target_compile_options(ninety_rl PRIVATE ${NINETY_WARNINGS})
+
 # The command-line program.
 file(GLOB NINETY_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli/*.cpp)
 add_executable(ninety ${NINETY_CLI_SOURCES})
-target_link_libraries(ninety PRIVATE ninety_engine ninety_generate)
+target_link_libraries(ninety PRIVATE ninety_engine ninety_generate ninety_rl)
 target_compile_options(ninety PRIVATE ${NINETY_WARNINGS})
 
 if(NINETY_BUILD_TESTS)
@@ -51,7 +59,7 @@ if(NINETY_BUILD_TESTS)
   include(Catch)
   file(GLOB NINETY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
   add_executable(ninety_tests ${NINETY_TEST_SOURCES})
-  target_link_libraries(ninety_tests PRIVATE ninety_engine ninety_generate Catch2::Catch2)
+  target_link_libraries(ninety_tests PRIVATE ninety_engine ninety_generate ninety_rl Catch2::Catch2)
   target_compile_options(ninety_tests PRIVATE ${NINETY_WARNINGS})
   target_compile_definitions(ninety_tests PRIVATE
     NINETY_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

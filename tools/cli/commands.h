@@ -7,5 +7,7 @@ int remesh_command(int argc, char** argv);
 int stats_command(int argc, char** argv);
 int gen_command(int argc, char** argv);
 int check_command(int argc, char** argv);
+int train_command(int argc, char** argv);
+int eval_command(int argc, char** argv);
 
 }  // namespace ninety::cli

@@ -18,7 +18,11 @@ void usage(std::FILE* to) {
       "  stats IN [--json] [--max-angle DEG]\n"
       "  check IN OUT [--max-angle DEG] [--min-angle DEG|auto] [--json]\n"
       "  gen KIND --size N -o OUT [--seed S] [--jitter A] [--input MESH]\n"
-      "      KIND: sphere, torus, blobs, gyroid, subdivide, planar-holes, hemisphere, cylinder\n",
+      "      KIND: sphere, torus, blobs, gyroid, subdivide, planar-holes, hemisphere, cylinder\n"
+      "  train --algo NAME[,NAME...]|all --meshes DIR|FILES -o POLICY.json [--steps N] [--runs R] [--seed S]\n"
+      "        [--batch B] [--lr A] [--lambda L] [--epsilon E] [--curves CSV] [--plot SVG]\n"
+      "  eval --schedules fixed,random,POLICY.json... --meshes DIR|FILES [--seeds K] [--json FILE]\n"
+      "  (remesh --schedule fixed|random|POLICY.json picks the operator order)\n",
       to);
 }
 
@@ -35,6 +39,8 @@ int main(int argc, char** argv) {
     if (command == "stats") return ninety::cli::stats_command(argc, argv);
     if (command == "gen") return ninety::cli::gen_command(argc, argv);
     if (command == "check") return ninety::cli::check_command(argc, argv);
+    if (command == "train") return ninety::cli::train_command(argc, argv);
+    if (command == "eval") return ninety::cli::eval_command(argc, argv);
     std::fprintf(stderr, "ninety: unknown command '%s'\n", command.c_str());
     usage(stderr);
     return 2;

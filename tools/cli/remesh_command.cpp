@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include "arguments.h"
@@ -13,6 +14,7 @@
 #include "mesh/input_error.h"
 #include "quality/mesh_validation.h"
 #include "report_json.h"
+#include "rl/schedule_factory.h"
 
 namespace ninety::cli {
 
@@ -73,13 +75,8 @@ int remesh_command(int argc, char** argv) {
                    static_cast<long long>(pass.obtuse_after), static_cast<long long>(pass.counters.successes),
                    static_cast<long long>(pass.counters.attempts));
     };
-  FixedSchedule fixed;
-  RandomSchedule random(opt.seed);
-  Schedule* schedule = &fixed;
-  if (schedule_name == "random")
-    schedule = &random;
-  else if (schedule_name != "fixed")
-    throw InputError("option --schedule: unknown schedule '" + schedule_name + "' (fixed or random)");
+  // fixed, random or a trained policy file (rl/schedule_factory.h).
+  std::unique_ptr<Schedule> schedule = rl::make_schedule(schedule_name, opt.seed);
   RemeshReport report = remesher.run(*schedule);
 
   write_mesh(out, remesher.result());

@@ -1,0 +1,21 @@
+// The --schedule factory (see schedule_factory.h).
+#include "rl/schedule_factory.h"
+
+#include <filesystem>
+
+#include "mesh/input_error.h"
+#include "rl/learned_schedule.h"
+
+namespace ninety::rl {
+
+std::unique_ptr<Schedule> make_schedule(const std::string& name_or_path, uint64_t seed) {
+  if (name_or_path == "fixed") return std::make_unique<FixedSchedule>();
+  if (name_or_path == "random") return std::make_unique<RandomSchedule>(seed);
+  if (!std::filesystem::exists(name_or_path))
+    throw InputError("schedule '" + name_or_path +
+                     "' is neither fixed, random nor an existing policy file (POLICY.json from ninety train)");
+  return std::make_unique<LearnedSchedule>(load_policy(name_or_path),
+                                           std::filesystem::path(name_or_path).stem().string());
+}
+
+}  // namespace ninety::rl

@@ -1,0 +1,15 @@
+// make_schedule: the schedule a --schedule value names: "fixed", "random"
+// or the path of a policy file written by `ninety train`.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "engine/schedule.h"
+
+namespace ninety::rl {
+
+// Throws InputError for a missing or corrupt policy file, naming it.
+std::unique_ptr<Schedule> make_schedule(const std::string& name_or_path, uint64_t seed);
+
+}  // namespace ninety::rl

@@ -1,0 +1,142 @@
+// `ninety train --algo NAME --meshes DIR|FILES --steps N --runs R --seed S -o POLICY.json`:
+// learns an operator schedule with one (or several, comma-separated, or
+// "all") of the seed report's seven configurations, writes the policy of the
+// best run, the learning curves as CSV and a plot of them as SVG.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "arguments.h"
+#include "commands.h"
+#include "mesh/input_error.h"
+#include "report_json.h"
+#include "rl/learner.h"
+#include "rl/mesh_set.h"
+#include "rl/policy_file.h"
+#include "rl/svg_plot.h"
+#include "rl/trainer.h"
+
+namespace ninety::cli {
+
+namespace {
+
+std::vector<std::string> split_algorithms(const std::string& text) {
+  if (text == "all") return rl::algorithm_names();
+  std::vector<std::string> out;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    std::size_t end = text.find(',', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string name = text.substr(begin, end - begin);
+    begin = end + 1;
+    if (name.empty()) continue;
+    bool known = false;
+    for (const auto& a : rl::algorithm_names()) known = known || a == name;
+    if (!known) {
+      std::string list;
+      for (const auto& a : rl::algorithm_names()) list += (list.empty() ? "" : ", ") + a;
+      throw InputError("option --algo: unknown algorithm '" + name + "' (" + list + ", or all)");
+    }
+    out.push_back(name);
+  }
+  if (out.empty()) throw InputError("option --algo: no algorithm given");
+  return out;
+}
+
+// POLICY.json for one algorithm; POLICY-<algo>.json when several are trained.
+std::string policy_path(const std::string& output, const std::string& algorithm, bool several) {
+  if (!several) return output;
+  std::filesystem::path p(output);
+  return (p.parent_path() / (p.stem().string() + "-" + algorithm + p.extension().string())).string();
+}
+
+}  // namespace
+
+int train_command(int argc, char** argv) {
+  Arguments args(argc, argv, 2,
+                 {"algo", "meshes", "steps", "runs", "seed", "output", "curves", "plot", "batch", "lr", "lambda",
+                  "gamma", "epsilon", "temperature", "budget-per-vertex", "min-budget", "max-budget", "bin",
+                  "time-limit"},
+                 {"quiet"});
+  if (!args.positional().empty()) throw InputError("train takes no positional argument: use --meshes DIR|FILES");
+  const std::string output = args.text("output", "");
+  if (output.empty()) throw InputError("train needs an output policy file: -o POLICY.json");
+  const std::string mesh_spec = args.text("meshes", "");
+  if (mesh_spec.empty()) throw InputError("train needs --meshes DIR|FILE[,FILE...]");
+  const auto algorithms = split_algorithms(args.text("algo", "q-eps-decay"));
+
+  rl::TrainOptions opt;
+  opt.steps = args.integer("steps", 2000, 1, 100000000);
+  opt.runs = static_cast<int>(args.integer("runs", 1, 1, 1000));
+  opt.seed = args.unsigned_integer("seed", 1);
+  opt.batch = static_cast<int>(args.integer("batch", 4, 1, 256));
+  opt.learner.learning_rate = args.number("lr", 1e-4, 0.0, 10.0);
+  opt.learner.lambda = args.number("lambda", 0.9, 0.0, 1.0);
+  opt.learner.gamma = args.number("gamma", 0.95, 0.0, 1.0);
+  opt.learner.exploration.epsilon = args.number("epsilon", 0.5, 0.0, 1.0);
+  opt.learner.exploration.temperature = args.number("temperature", 1.0, 1e-6, 1e6);
+  opt.env.budget_per_vertex = args.number("budget-per-vertex", opt.env.budget_per_vertex, 1e-6, 1e3);
+  opt.env.min_budget = static_cast<int>(args.integer("min-budget", opt.env.min_budget, 1, 1000000));
+  opt.env.max_budget = static_cast<int>(args.integer("max-budget", opt.env.max_budget, 1, 1000000));
+  opt.env.remesh.time_limit = args.number("time-limit", 60.0, 0.0, 1e9);
+  opt.env.remesh.quiet = true;
+  const int64_t bin = args.integer("bin", 0, 0, 100000000);
+  const std::filesystem::path stem = std::filesystem::path(output).replace_extension();
+  const std::string curves_path = args.text("curves", stem.string() + "-curves.csv");
+  const std::string plot_path = args.text("plot", stem.string() + "-curves.svg");
+  const bool quiet = args.has("quiet");
+
+  auto meshes = std::make_shared<const std::vector<rl::TrainingMesh>>(rl::load_meshes(rl::mesh_files(mesh_spec)));
+  std::vector<rl::TrainResult> results;
+  for (const std::string& algorithm : algorithms) {
+    opt.algorithm = algorithm;
+    results.push_back(rl::train(opt, meshes, [&](const std::string& line) {
+      if (!quiet) std::fprintf(stderr, "%s\n", line.c_str());
+    }));
+    const std::string path = policy_path(output, algorithm, algorithms.size() > 1);
+    rl::save_policy(path, results.back().policy);
+    const auto& r = results.back();
+    std::printf("%s: %d run(s) of %lld steps in %.1f s, %lld episodes, %lld solved; best run %d -> %s\n",
+                algorithm.c_str(), opt.runs, static_cast<long long>(opt.steps), r.seconds,
+                static_cast<long long>(r.episodes), static_cast<long long>(r.solved), r.best_run, path.c_str());
+  }
+
+  // Curves: reward per environment step, averaged over the batch, the runs
+  // and a bin of iterations (a single pass's 0/1 reward is too noisy to see).
+  const std::size_t iterations = results.front().curve.size();
+  const std::size_t width = bin > 0 ? static_cast<std::size_t>(std::max<int64_t>(1, bin / opt.batch))
+                                    : std::max<std::size_t>(1, iterations / 40);
+  std::string csv = "step";
+  for (const auto& a : algorithms) csv += "," + a;
+  csv += "\n";
+  std::vector<rl::Series> series(algorithms.size());
+  for (std::size_t k = 0; k < algorithms.size(); ++k) series[k].label = algorithms[k];
+  for (std::size_t b = 0; b * width < iterations; ++b) {
+    const std::size_t lo = b * width, hi = std::min(iterations, lo + width);
+    const double step = static_cast<double>(hi) * opt.batch;
+    csv += std::to_string(static_cast<long long>(step));
+    for (std::size_t k = 0; k < results.size(); ++k) {
+      double sum = 0;
+      for (std::size_t i = lo; i < hi; ++i) sum += results[k].curve[i];
+      const double mean = sum / static_cast<double>(hi - lo);
+      char cell[32];
+      std::snprintf(cell, sizeof cell, ",%.5f", mean);
+      csv += cell;
+      series[k].x.push_back(step);
+      series[k].y.push_back(mean);
+    }
+    csv += "\n";
+  }
+  write_text_atomically(curves_path, csv);
+  char title[160];
+  std::snprintf(title, sizeof title, "Reward per step, mean of %d run(s) x %d environments", opt.runs, opt.batch);
+  write_text_atomically(plot_path, rl::line_chart_svg(series, title, "environment steps (operator passes)",
+                                                      "reward per step (binned)"));
+  std::printf("curves: %s, plot: %s\n", curves_path.c_str(), plot_path.c_str());
+  return 0;
+}
+
+}  // namespace ninety::cli
