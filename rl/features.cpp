@@ -1,7 +1,8 @@
 // State features (see features.h). The seed report's state is the obtuse
 // count and, per operator, the ratio of failed to successful attempts; the
 // rest (how the last pass of each operator went, which operator ran last,
-// the engine's effort level, how long the episode has run) is what a
+// the engine's effort level, how long the episode has run, how far the
+// vertex count has moved within the engine's vertex budget) is what a
 // schedule needs to notice that the mesh is stuck and which tool still bites.
 #include "rl/features.h"
 
@@ -11,7 +12,7 @@
 namespace ninety::rl {
 
 std::vector<std::string> StateFeatures::names() {
-  std::vector<std::string> n = {"obtuse_fraction", "log_obtuse", "pass", "effort"};
+  std::vector<std::string> n = {"obtuse_fraction", "log_obtuse", "pass", "effort", "vertex_balance"};
   for (const char* what : {"failed_ratio_", "last_success_", "last_op_"})
     for (int k = 0; k < kOperatorCount; ++k) n.push_back(what + std::string(operator_name(static_cast<Operator>(k))));
   n.push_back("last_pass_improved");
@@ -34,6 +35,7 @@ Vector StateFeatures::observe(const ScheduleState& state) {
     reset();
     previous_ = state.counters;
     last_obtuse_ = state.obtuse;
+    initial_vertices_ = std::max<int64_t>(1, state.vertices);
     has_previous_ = true;
   }
   bool improved = false;
@@ -54,13 +56,17 @@ Vector StateFeatures::observe(const ScheduleState& state) {
   f[1] = std::log1p(obtuse) / std::log1p(initial);
   f[2] = std::min(state.operator_pass, 100) / 100.0;
   f[3] = std::min(state.effort, 5) / 5.0;
+  // The engine stops ejecting 4% below and injecting 4% above the input's
+  // vertex count (RemeshOptions::vertex_budget): 0 = at the floor, 1 = at the ceiling.
+  const double balance = static_cast<double>(state.vertices) / static_cast<double>(initial_vertices_) - 1.0;
+  f[4] = std::clamp(0.5 + balance / 0.08, 0.0, 1.0);
   for (int k = 0; k < kOperatorCount; ++k) {
     const auto& c = state.counters[static_cast<std::size_t>(k)];
     // failed / successful is unbounded (and undefined before a success);
     // failed / (attempts + 1) orders states the same way and stays in [0, 1).
-    f[4 + k] = static_cast<double>(c.attempts - c.successes) / static_cast<double>(c.attempts + 1);
-    f[4 + kOperatorCount + k] = last_success_rate_[static_cast<std::size_t>(k)];
-    f[4 + 2 * kOperatorCount + k] = last_op_ == k ? 1.0 : 0.0;
+    f[5 + k] = static_cast<double>(c.attempts - c.successes) / static_cast<double>(c.attempts + 1);
+    f[5 + kOperatorCount + k] = last_success_rate_[static_cast<std::size_t>(k)];
+    f[5 + 2 * kOperatorCount + k] = last_op_ == k ? 1.0 : 0.0;
   }
   f[kSize - 1] = improved ? 1.0 : 0.0;
   return f;

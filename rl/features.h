@@ -16,7 +16,7 @@ namespace ninety::rl {
 
 class StateFeatures {
  public:
-  static constexpr int kSize = 4 + 3 * kOperatorCount + 1;
+  static constexpr int kSize = 5 + 3 * kOperatorCount + 1;
   static std::vector<std::string> names();
 
   // Starts a fresh episode (a new mesh or a reset).
@@ -31,6 +31,7 @@ class StateFeatures {
   bool has_previous_ = false;
   int last_op_ = -1;
   int64_t last_obtuse_ = 0;
+  int64_t initial_vertices_ = 0;
   std::array<OperatorCounters, kOperatorCount> previous_{};
   std::array<double, kOperatorCount> last_success_rate_{};
 };

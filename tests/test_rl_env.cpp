@@ -95,8 +95,11 @@ TEST_CASE("rl: features see the last pass through the counters") {
   s.operator_pass = 1;
   Vector second = f.observe(s);
   CHECK(second[0] == Approx(0.9));
-  CHECK(second[4 + 2] == Approx(6.0 / 11.0));           // failed / (attempts + 1)
-  CHECK(second[4 + kOperatorCount + 2] == Approx(0.4));  // last injection pass: 4 of 10
-  CHECK(second[4 + 2 * kOperatorCount + 2] == 1.0);      // last operator one-hot
+  CHECK(second[5 + 2] == Approx(6.0 / 11.0));           // failed / (attempts + 1)
+  CHECK(second[5 + kOperatorCount + 2] == Approx(0.4));  // last injection pass: 4 of 10
+  CHECK(second[5 + 2 * kOperatorCount + 2] == 1.0);      // last operator one-hot
   CHECK(second[StateFeatures::kSize - 1] == 1.0);        // improved
+  CHECK(second[4] == Approx(0.5));                       // vertex count unchanged
+  s.vertices = 480;                                      // 4% fewer: at the ejection floor
+  CHECK(f.observe(s)[4] == Approx(0.0));
 }

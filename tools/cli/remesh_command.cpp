@@ -55,8 +55,9 @@ int remesh_command(int argc, char** argv) {
   opt.quiet = args.has("quiet");
   opt.stuck_rounds_before_relaxing = static_cast<int>(args.integer("relax-after", opt.stuck_rounds_before_relaxing, 0, 1000));
   const std::string schedule_name = args.text("schedule", "fixed");
-  if (schedule_name != "fixed" && schedule_name != "random")
-    throw InputError("option --schedule: unknown schedule '" + schedule_name + "' (fixed or random)");
+  // fixed, random or a trained policy file (rl/schedule_factory.h); made
+  // before any work so a bad name or a corrupt policy fails at once.
+  std::unique_ptr<Schedule> schedule = rl::make_schedule(schedule_name, opt.seed);
   const std::string report_path = args.text("report", "");
 
   check_output_differs_from_input(in, out);
@@ -75,8 +76,6 @@ int remesh_command(int argc, char** argv) {
                    static_cast<long long>(pass.obtuse_after), static_cast<long long>(pass.counters.successes),
                    static_cast<long long>(pass.counters.attempts));
     };
-  // fixed, random or a trained policy file (rl/schedule_factory.h).
-  std::unique_ptr<Schedule> schedule = rl::make_schedule(schedule_name, opt.seed);
   RemeshReport report = remesher.run(*schedule);
 
   write_mesh(out, remesher.result());
