@@ -21,12 +21,14 @@ ActorCritic::ActorCritic(int features, int actions, int batch, const LearnerOpti
   critic_traces_ = Matrix::Zero(critic_.parameter_count(), batch);
 }
 
-std::vector<int> ActorCritic::act(const Matrix& states, double /*fraction*/) {
+std::vector<int> ActorCritic::act(const Matrix& states, const Matrix& allowed, double /*fraction*/) {
+  allowed_states_ = allowed_next_;
+  allowed_next_ = allowed;
   const Matrix preferences = actor_.forward(states);
   std::vector<int> actions(static_cast<std::size_t>(states.cols()));
   for (Eigen::Index i = 0; i < states.cols(); ++i) {
     RandomStream rng(seed_, 0xac7, decisions_, static_cast<uint64_t>(i));
-    actions[static_cast<std::size_t>(i)] = sample(softmax_column(preferences, i, 1.0), rng);
+    actions[static_cast<std::size_t>(i)] = sample(softmax_column(preferences, i, 1.0, allowed), rng);
   }
   ++decisions_;
   return actions;
@@ -51,8 +53,8 @@ void ActorCritic::learn(const Matrix& states, const std::vector<int>& actions, c
     Mlp::Cache critic_single, actor_single;
     for (const Matrix& a : critic_cache.activations) critic_single.activations.push_back(a.col(i));
     for (const Matrix& a : actor_cache.activations) actor_single.activations.push_back(a.col(i));
-    // d log softmax(a) / d preferences = one_hot(a) - pi.
-    Matrix score = -softmax_column(preferences, i, 1.0);
+    // d log softmax(a) / d preferences = one_hot(a) - pi (pi over the allowed actions).
+    Matrix score = -softmax_column(preferences, i, 1.0, allowed_states_);
     score(actions[ui], 0) += 1.0;
     const double decay = options_.gamma * options_.lambda;
     critic_traces_.col(i) = decay * critic_traces_.col(i) + critic_.backward(critic_single, one);

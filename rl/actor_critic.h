@@ -11,7 +11,7 @@ class ActorCritic : public Learner {
  public:
   ActorCritic(int features, int actions, int batch, const LearnerOptions& options, uint64_t seed);
 
-  std::vector<int> act(const Matrix& states, double fraction) override;
+  std::vector<int> act(const Matrix& states, const Matrix& allowed, double fraction) override;
   void learn(const Matrix& states, const std::vector<int>& actions, const Vector& rewards,
              const std::vector<bool>& episode_end, const Matrix& next_states,
              const std::vector<int>& next_actions) override;
@@ -24,6 +24,7 @@ class ActorCritic : public Learner {
   Matrix actor_traces_, critic_traces_;  // parameters x batch
   uint64_t seed_;
   uint64_t decisions_ = 0;
+  Matrix allowed_states_, allowed_next_;  // masks of the last two act() calls
 };
 
 }  // namespace ninety::rl

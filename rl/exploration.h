@@ -11,10 +11,14 @@
 
 namespace ninety::rl {
 
-// Index of the largest entry of column `col` (first one on ties).
-int argmax_column(const Matrix& values, Eigen::Index col);
-// Softmax of one column at temperature `temperature` (> 0).
-Vector softmax_column(const Matrix& values, Eigen::Index col, double temperature);
+// Masks: `allowed` has the shape of the values, 1 where an action may be
+// taken, 0 where it cannot act (see StateFeatures::allowed); an empty
+// matrix allows everything. At least one action per column must be allowed.
+
+// Index of the largest allowed entry of column `col` (first one on ties).
+int argmax_column(const Matrix& values, Eigen::Index col, const Matrix& allowed = Matrix());
+// Softmax of one column at temperature `temperature` (> 0), 0 where not allowed.
+Vector softmax_column(const Matrix& values, Eigen::Index col, double temperature, const Matrix& allowed = Matrix());
 // Draws an index from a probability vector.
 int sample(const Vector& probabilities, RandomStream& rng);
 
@@ -29,7 +33,7 @@ struct ExplorationOptions {
 
 // The action for column `col`, at progress `fraction` (0 at the start of
 // training, 1 at the end); `greedy` tells whether it was the argmax.
-int explore(Exploration kind, const ExplorationOptions& options, const Matrix& values, Eigen::Index col,
-            double fraction, RandomStream& rng, bool& greedy);
+int explore(Exploration kind, const ExplorationOptions& options, const Matrix& values, const Matrix& allowed,
+            Eigen::Index col, double fraction, RandomStream& rng, bool& greedy);
 
 }  // namespace ninety::rl

@@ -26,6 +26,15 @@ void StateFeatures::reset() {
   previous_ = {};
   // Before an operator was tried its recent success is unknown: assume even odds.
   last_success_rate_.fill(0.5);
+  blocked_at_vertices_.fill(-1);
+}
+
+Vector StateFeatures::allowed() const {
+  Vector a = Vector::Ones(kOperatorCount);
+  for (int k = 0; k < kOperatorCount; ++k)
+    if (blocked_at_vertices_[static_cast<std::size_t>(k)] >= 0) a[k] = 0.0;
+  if (a.sum() == 0.0) a.setOnes();  // never leave nothing to choose
+  return a;
 }
 
 void StateFeatures::chose(Operator op) { last_op_ = static_cast<int>(op); }
@@ -44,8 +53,11 @@ Vector StateFeatures::observe(const ScheduleState& state) {
     const int64_t attempts = state.counters[k].attempts - previous_[k].attempts;
     const int64_t successes = state.counters[k].successes - previous_[k].successes;
     if (attempts > 0) last_success_rate_[k] = static_cast<double>(successes) / static_cast<double>(attempts);
+    if (attempts == 0) blocked_at_vertices_[k] = state.vertices;
     improved = state.obtuse < last_obtuse_;
   }
+  for (auto& at : blocked_at_vertices_)
+    if (at >= 0 && at != state.vertices) at = -1;  // the vertex count moved: try again
   previous_ = state.counters;
   last_obtuse_ = state.obtuse;
 

@@ -26,6 +26,11 @@ class StateFeatures {
   void chose(Operator op);
   // The feature vector for `state` (call once per decision, in order).
   Vector observe(const ScheduleState& state);
+  // 1 per operator that may be chosen now, 0 for one whose last pass could
+  // not attempt a single triangle (the engine's vertex budget blocks
+  // ejections at the floor and injections at the ceiling) while the vertex
+  // count has not moved since: it would be a wasted pass again.
+  Vector allowed() const;
 
  private:
   bool has_previous_ = false;
@@ -34,6 +39,7 @@ class StateFeatures {
   int64_t initial_vertices_ = 0;
   std::array<OperatorCounters, kOperatorCount> previous_{};
   std::array<double, kOperatorCount> last_success_rate_{};
+  std::array<int64_t, kOperatorCount> blocked_at_vertices_{};  // -1: not blocked
 };
 
 }  // namespace ninety::rl

@@ -10,7 +10,8 @@ Operator LearnedSchedule::next(const ScheduleState& state) {
   if (state.operator_pass == 0) features_.reset();
   const Vector f = features_.observe(state);
   const Matrix out = policy_.net.forward(f);
-  const auto op = static_cast<Operator>(argmax_column(out, 0));
+  const Matrix allowed = features_.allowed();
+  const auto op = static_cast<Operator>(argmax_column(out, 0, allowed));
   features_.chose(op);
   return op;
 }

@@ -1,6 +1,7 @@
 // LearnedSchedule: the greedy schedule of a trained policy. It computes the
 // same features the training environment did and applies the operator with
-// the highest net output; no randomness, so a policy file always makes the
+// the highest net output among the operators that can act (see
+// StateFeatures::allowed); no randomness, so a policy file always makes the
 // same choices on the same run.
 #pragma once
 #include "engine/schedule.h"

@@ -1,9 +1,11 @@
 // Learner: one of the seed report's seven configurations, acting on and
 // learning from a batch of environments at once. The trainer calls
-//   a  = act(s)                      for the first states,
-//   a' = act(s'); learn(s, a, r, end, s', a')   after every batched step,
+//   a  = act(s, m)                   for the first states,
+//   a' = act(s', m'); learn(s, a, r, end, s', a')   after every batched step,
 // so on-policy methods (SARSA, actor-critic) see the action really taken
-// next. Each environment keeps its own eligibility trace (lambda).
+// next. m are action masks (operators that cannot act right now, see
+// StateFeatures::allowed); a learner remembers the masks of the last two
+// act() calls for learn(). Each environment keeps its own eligibility trace.
 #pragma once
 #include <memory>
 #include <string>
@@ -28,8 +30,9 @@ struct LearnerOptions {
 class Learner {
  public:
   virtual ~Learner() = default;
-  // Actions for the states (columns); `fraction` is training progress in [0, 1].
-  virtual std::vector<int> act(const Matrix& states, double fraction) = 0;
+  // Actions for the states (columns) among the allowed ones (actions x
+  // batch, 1 = allowed; empty = all); `fraction` is training progress in [0, 1].
+  virtual std::vector<int> act(const Matrix& states, const Matrix& allowed, double fraction) = 0;
   virtual void learn(const Matrix& states, const std::vector<int>& actions, const Vector& rewards,
                      const std::vector<bool>& episode_end, const Matrix& next_states,
                      const std::vector<int>& next_actions) = 0;

@@ -44,6 +44,8 @@ class RemeshEnv {
 
   // The features of the current state (call once before each step).
   const Vector& observation() const { return observation_; }
+  // 1 per operator that can act in the current state, else 0.
+  Vector allowed() const { return features_.allowed(); }
   StepOutcome step(Operator op);
 
   const std::string& mesh_name() const { return (*meshes_)[mesh_index_].name; }

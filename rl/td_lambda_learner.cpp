@@ -18,13 +18,15 @@ TdLambdaLearner::TdLambdaLearner(Target target, Exploration exploration, int fea
   last_greedy_.assign(static_cast<std::size_t>(batch), true);
 }
 
-std::vector<int> TdLambdaLearner::act(const Matrix& states, double fraction) {
+std::vector<int> TdLambdaLearner::act(const Matrix& states, const Matrix& allowed, double fraction) {
+  allowed_states_ = allowed_next_;
+  allowed_next_ = allowed;
   const Matrix q = q_.forward(states);  // one batched forward for every environment
   std::vector<int> actions(static_cast<std::size_t>(states.cols()));
   for (Eigen::Index i = 0; i < states.cols(); ++i) {
     RandomStream rng(seed_, 0xac7, decisions_, static_cast<uint64_t>(i));
     bool greedy = true;
-    actions[static_cast<std::size_t>(i)] = explore(exploration_, options_.exploration, q, i, fraction, rng, greedy);
+    actions[static_cast<std::size_t>(i)] = explore(exploration_, options_.exploration, q, allowed, i, fraction, rng, greedy);
     last_greedy_[static_cast<std::size_t>(i)] = greedy;
   }
   ++decisions_;
@@ -44,7 +46,8 @@ void TdLambdaLearner::learn(const Matrix& states, const std::vector<int>& action
     const auto ui = static_cast<std::size_t>(i);
     double target = options_.reward_scale * rewards[i];
     if (!episode_end[ui]) {
-      const double next = target_ == Target::Sarsa ? q_next(next_actions[ui], i) : q_next.col(i).maxCoeff();
+      const double next = target_ == Target::Sarsa ? q_next(next_actions[ui], i)
+                                                   : q_next(argmax_column(q_next, i, allowed_next_), i);
       target += options_.gamma * next;
     }
     const double delta = target - q(actions[ui], i);

@@ -12,7 +12,7 @@ class TdLambdaLearner : public Learner {
   TdLambdaLearner(Target target, Exploration exploration, int features, int actions, int batch,
                   const LearnerOptions& options, uint64_t seed);
 
-  std::vector<int> act(const Matrix& states, double fraction) override;
+  std::vector<int> act(const Matrix& states, const Matrix& allowed, double fraction) override;
   void learn(const Matrix& states, const std::vector<int>& actions, const Vector& rewards,
              const std::vector<bool>& episode_end, const Matrix& next_states,
              const std::vector<int>& next_actions) override;
@@ -27,6 +27,7 @@ class TdLambdaLearner : public Learner {
   Matrix traces_;  // parameters x batch
   uint64_t seed_;
   uint64_t decisions_ = 0;
+  Matrix allowed_states_, allowed_next_;  // masks of the last two act() calls
   std::vector<bool> last_greedy_;
 };
 

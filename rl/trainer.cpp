@@ -31,8 +31,13 @@ TrainResult train(const TrainOptions& options, std::shared_ptr<const std::vector
       for (int i = 0; i < batch; ++i) s.col(i) = envs[static_cast<std::size_t>(i)].observation();
       return s;
     };
+    auto allowed_all = [&] {
+      Matrix m(kOperatorCount, batch);
+      for (int i = 0; i < batch; ++i) m.col(i) = envs[static_cast<std::size_t>(i)].allowed();
+      return m;
+    };
     Matrix states = observe_all();
-    std::vector<int> actions = learner->act(states, 0.0);
+    std::vector<int> actions = learner->act(states, allowed_all(), 0.0);
     int64_t episodes = 0, solved = 0;
     double tail_reward = 0;
     int64_t tail_steps = 0;
@@ -49,7 +54,7 @@ TrainResult train(const TrainOptions& options, std::shared_ptr<const std::vector
       }
       const double fraction = static_cast<double>(it + 1) / static_cast<double>(iterations);
       Matrix next_states = observe_all();
-      std::vector<int> next_actions = learner->act(next_states, fraction);
+      std::vector<int> next_actions = learner->act(next_states, allowed_all(), fraction);
       learner->learn(states, actions, rewards, ends, next_states, next_actions);
       states = std::move(next_states);
       actions = std::move(next_actions);

@@ -103,3 +103,25 @@ TEST_CASE("rl: features see the last pass through the counters") {
   s.vertices = 480;                                      // 4% fewer: at the ejection floor
   CHECK(f.observe(s)[4] == Approx(0.0));
 }
+
+TEST_CASE("rl: an operator whose pass could not attempt anything is masked until the vertex count moves") {
+  StateFeatures f;
+  f.reset();
+  ScheduleState s;
+  s.obtuse = s.obtuse_initial = 10;
+  s.vertices = 100;
+  f.observe(s);
+  CHECK(f.allowed().sum() == kOperatorCount);
+  f.chose(Operator::Ejection);  // at the vertex floor: zero attempts
+  s.operator_pass = 1;
+  f.observe(s);
+  CHECK(f.allowed()[1] == 0.0);
+  CHECK(f.allowed().sum() == kOperatorCount - 1);
+  f.chose(Operator::Injection);  // adds a vertex
+  s.counters[2].attempts = 3;
+  s.counters[2].successes = 1;
+  s.vertices = 101;
+  s.operator_pass = 2;
+  f.observe(s);
+  CHECK(f.allowed()[1] == 1.0);
+}

@@ -18,7 +18,7 @@ TEST_CASE("rl: every configuration learns a one-state bandit") {
     opt.hidden = {8};
     auto learner = make_learner(algo, features, actions, batch, opt, 7);
     Matrix s = Matrix::Ones(features, batch);
-    std::vector<int> a = learner->act(s, 0.0);
+    std::vector<int> a = learner->act(s, Matrix(), 0.0);
     const int steps = 600;
     for (int t = 0; t < steps; ++t) {
       Vector r(batch);
@@ -27,7 +27,7 @@ TEST_CASE("rl: every configuration learns a one-state bandit") {
         r[i] = a[static_cast<std::size_t>(i)] == 2 ? 1.0 : 0.0;
         end[static_cast<std::size_t>(i)] = a[static_cast<std::size_t>(i)] == 2;
       }
-      std::vector<int> next = learner->act(s, static_cast<double>(t + 1) / steps);
+      std::vector<int> next = learner->act(s, Matrix(), static_cast<double>(t + 1) / steps);
       learner->learn(s, a, r, end, s, next);
       a = next;
     }
@@ -42,4 +42,19 @@ TEST_CASE("rl: every configuration learns a one-state bandit") {
 TEST_CASE("rl: an unknown algorithm name is refused") {
   CHECK_THROWS_AS(make_learner("sarsa-greedy", 3, 5, 1, LearnerOptions{}, 1), std::invalid_argument);
   CHECK_THROWS_AS(make_learner("ppo", 3, 5, 1, LearnerOptions{}, 1), std::invalid_argument);
+}
+
+TEST_CASE("rl: learners never choose a masked operator") {
+  const int features = 3, actions = 5, batch = 3;
+  Matrix allowed = Matrix::Ones(actions, batch);
+  allowed(1, 0) = allowed(3, 0) = 0;  // env 0: no ejections
+  allowed.col(2).setZero();
+  allowed(4, 2) = 1;  // env 2: only repeller injection
+  for (const std::string& algo : algorithm_names()) {
+    auto learner = make_learner(algo, features, actions, batch, LearnerOptions{}, 3);
+    for (int t = 0; t < 200; ++t) {
+      const auto a = learner->act(Matrix::Random(features, batch), allowed, t / 200.0);
+      for (int i = 0; i < batch; ++i) CHECK(allowed(a[static_cast<std::size_t>(i)], i) == 1.0);
+    }
+  }
 }

@@ -1,0 +1,29 @@
+#!/bin/sh
+# Builds the learned-scheduling mesh sets (deterministic, from the generator):
+#   DIR/train: small marching-cubes meshes (sphere, torus, blobs; seeds 1-4,
+#              ~800 triangles) and jittered midpoint subdivisions of coarse
+#              ones (seeds 1-2), plus gargoyle from the shared data set;
+#   DIR/test:  the same kinds with seeds never used in training (21-25, 21).
+# On all of them the fixed order gets stuck within the step budget more
+# often than not. Usage: bench/rl_make_sets.sh NINETY_BINARY DIR
+set -eu
+N=$1
+DIR=$2
+mkdir -p "$DIR/train" "$DIR/test"
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+make_set() {  # set, marching-cubes seeds, subdivision seeds
+  for k in sphere torus blobs; do
+    for s in $2; do "$N" gen $k --size 800 --seed $s -o "$DIR/$1/mc_${k}_$s.obj" >/dev/null; done
+    for s in $3; do
+      "$N" gen $k --size 200 --seed $s -o "$TMP/base.obj" >/dev/null
+      "$N" gen subdivide --input "$TMP/base.obj" --size 800 --jitter 0.15 --seed $s -o "$DIR/$1/sub_${k}_$s.obj" >/dev/null
+    done
+  done
+}
+make_set train "1 2 3 4" "1 2"
+make_set test "21 22 23 24 25" "21"
+GARGOYLE=${GARGOYLE:-$(dirname "$0")/../../shared/data/meshimp/gargoyle.obj}
+if [ -f "$GARGOYLE" ]; then cp "$GARGOYLE" "$DIR/train/gargoyle.obj"; else echo "no gargoyle at $GARGOYLE: training set without it" >&2; fi
+ls "$DIR/train" | wc -l | sed 's/^/train meshes: /'
+ls "$DIR/test" | wc -l | sed 's/^/test meshes: /'
