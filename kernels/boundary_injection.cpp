@@ -44,7 +44,7 @@ bool inject_on_boundary(OperatorContext& ctx, const std::vector<int32_t>& faces,
   SampleResult r = throw_darts(pieces, {}, ctx.sampler, rng, score, nullptr);
   ctx.darts += r.darts;
   if (!r.found) return false;
-  const int32_t pv = refill_void(mesh, open, r.point);
+  const int32_t pv = refill_with(ctx, open, r.point);
   auto& track = ctx.boundary.segment_of_vertex;
   if (static_cast<int32_t>(track.size()) <= pv) track.resize(static_cast<std::size_t>(pv) + 1, -1);
   track[pv] = segment_under(pieces, piece_segment, r.point);

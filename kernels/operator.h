@@ -47,6 +47,7 @@ struct OperatorContext {
   AcceptMode mode = AcceptMode::Strict;
   bool wide_voids = false;  // also try the larger voids
   int64_t darts = 0;  // darts thrown, for statistics
+  SlotAllocator* slots = nullptr;  // where edits take slots; nullptr: the mesh's free lists
 };
 
 // Extra preference among acceptable points (higher is better), or -inf to
@@ -65,15 +66,17 @@ bool inject_into(OperatorContext& ctx, const std::vector<int32_t>& faces, Accept
 bool inject_on_boundary(OperatorContext& ctx, const std::vector<int32_t>& faces, int32_t a, int32_t b,
                         AcceptMode mode, RandomStream& rng);
 bool inject_on_boundary_of(OperatorContext& ctx, int32_t t, AcceptMode mode, RandomStream& rng);
+// refill_void with the context's slot allocator.
+int32_t refill_with(OperatorContext& ctx, const VoidRegion& region, Vec3 p);
 // The void-filling step shared by ejection and injection.
 bool resample_closed_void(OperatorContext& ctx, const VoidRegion& region, AcceptMode mode, RandomStream& rng);
 // The candidate voids of each operator for a bad triangle.
 // `wide` adds larger voids for triangles that resisted the small ones.
 std::vector<std::array<int32_t, 2>> ejection_pairs(const CornerMesh& mesh, int32_t t, bool wide);
 std::vector<std::vector<int32_t>> injection_face_sets(const CornerMesh& mesh, int32_t t, bool wide);
-// Random non-worsening relocations of the vertices around bad triangle t;
-// returns how many moved. Used by the engine on triangles that resist.
-int shake_neighbourhood(OperatorContext& ctx, int32_t t, RandomStream& rng);
+// Random non-worsening relocations of the vertices within `rings` edges of
+// bad triangle t; returns how many moved. For triangles that resist.
+int shake_neighbourhood(OperatorContext& ctx, int32_t t, int rings, RandomStream& rng);
 // The triangle's corner with the largest angle.
 int32_t largest_angle_corner(const CornerMesh& mesh, int32_t t);
 

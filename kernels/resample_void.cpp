@@ -8,6 +8,12 @@
 
 namespace ninety {
 
+int32_t refill_with(OperatorContext& ctx, const VoidRegion& region, Vec3 p) {
+  if (ctx.slots) return refill_void(ctx.mesh, region, p, *ctx.slots);
+  SlotAllocator serial(ctx.mesh);
+  return refill_void(ctx.mesh, region, p, serial);
+}
+
 bool resample_closed_void(OperatorContext& ctx, const VoidRegion& region, AcceptMode mode, RandomStream& rng) {
   FanConstraints fan(ctx.mesh, region, ctx.bounds, mode);
   if (mode == AcceptMode::Improving && fan.old_obtuse() == 0) return false;
@@ -20,7 +26,7 @@ bool resample_closed_void(OperatorContext& ctx, const VoidRegion& region, Accept
   SampleResult r = throw_darts(domain, seeds, ctx.sampler, rng, score, prune);
   ctx.darts += r.darts;
   if (!r.found) return false;
-  const int32_t pv = refill_void(ctx.mesh, region, r.point);
+  const int32_t pv = refill_with(ctx, region, r.point);
   auto& track = ctx.boundary.segment_of_vertex;
   if (!track.empty()) {
     if (static_cast<int32_t>(track.size()) <= pv) track.resize(static_cast<std::size_t>(pv) + 1, -1);

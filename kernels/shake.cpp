@@ -11,19 +11,20 @@
 
 namespace ninety {
 
-int shake_neighbourhood(OperatorContext& ctx, int32_t t, RandomStream& rng) {
+int shake_neighbourhood(OperatorContext& ctx, int32_t t, int rings, RandomStream& rng) {
   CornerMesh& mesh = ctx.mesh;
   if (!mesh.face_alive(t)) return 0;
-  // The triangle's vertices and their neighbours, in a fixed order.
-  std::vector<int32_t> vertices, corners;
-  for (int k = 0; k < 3; ++k) {
-    const int32_t v = mesh.V[3 * t + k];
-    vertices.push_back(v);
-    mesh.corners_around(v, corners);
-    for (int32_t c : corners) vertices.push_back(mesh.V[CornerMesh::next(c)]);
+  // The triangle's vertices and those within `rings` edges, in a fixed order.
+  std::vector<int32_t> vertices{mesh.V[3 * t], mesh.V[3 * t + 1], mesh.V[3 * t + 2]}, corners;
+  for (int r = 0; r < rings; ++r) {
+    const std::size_t n = vertices.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      mesh.corners_around(vertices[i], corners);
+      for (int32_t c : corners) vertices.push_back(mesh.V[CornerMesh::next(c)]);
+    }
+    std::sort(vertices.begin(), vertices.end());
+    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
   }
-  std::sort(vertices.begin(), vertices.end());
-  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
   int moved = 0;
   for (int32_t v : vertices) {
     if (!mesh.vertex_alive(v) || mesh.is_boundary_vertex(v)) continue;

@@ -101,16 +101,16 @@ bool build_boundary_fan(const CornerMesh& mesh, int32_t v, VoidRegion& out) {
   return true;
 }
 
-int32_t refill_void(CornerMesh& mesh, const VoidRegion& region, Vec3 p) {
-  for (int32_t t : region.faces) mesh.free_face(t);
-  for (int32_t v : region.interior) mesh.free_vertex(v);
-  const int32_t pv = mesh.allocate_vertex();
+int32_t refill_void(CornerMesh& mesh, const VoidRegion& region, Vec3 p, SlotAllocator& slots) {
+  for (int32_t t : region.faces) slots.release_face(t);
+  for (int32_t v : region.interior) slots.release_vertex(v);
+  const int32_t pv = slots.take_vertex();
   mesh.x[pv] = p.x;
   mesh.y[pv] = p.y;
   mesh.z[pv] = p.z;
   const int32_t m = region.edges();
   std::vector<int32_t> nf(m);
-  for (int32_t i = 0; i < m; ++i) nf[i] = mesh.allocate_face();
+  for (int32_t i = 0; i < m; ++i) nf[i] = slots.take_face();
   for (int32_t i = 0; i < m; ++i) {
     const int32_t t = nf[i];
     mesh.V[3 * t] = region.ring[i];

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mesh/corner_mesh.h"
+#include "mesh/slot_allocator.h"
 #include "mesh/vec3.h"
 
 namespace ninety {
@@ -39,8 +40,8 @@ bool build_closed_void(const CornerMesh& mesh, const std::vector<int32_t>& faces
 bool build_boundary_fan(const CornerMesh& mesh, int32_t v, VoidRegion& out);
 
 // Replaces the void's triangles by the fan (ring[i], ring[i+1], p); returns
-// the new vertex. Slots come from the mesh's free lists (the removed ones first).
-int32_t refill_void(CornerMesh& mesh, const VoidRegion& region, Vec3 p);
+// the new vertex. Slots come from `slots` (the removed ones first).
+int32_t refill_void(CornerMesh& mesh, const VoidRegion& region, Vec3 p, SlotAllocator& slots);
 
 inline Vec3 position(const CornerMesh& mesh, int32_t v) { return {mesh.x[v], mesh.y[v], mesh.z[v]}; }
 Vec3 face_normal(const CornerMesh& mesh, int32_t t);  // unit

@@ -5,7 +5,11 @@
 #include <cmath>
 #include <limits>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "kernels/random_stream.h"
+#include "mesh/slot_allocator.h"
 
 namespace ninety {
 
@@ -49,6 +53,13 @@ QualitySummary summarize(const CornerMesh& mesh, double max_angle) {
 Remesher::Remesher(const FlatMesh& input, const RemeshOptions& options)
     : options_(options), surface_(new SurfaceIndex(input)), mesh_(CornerMesh::from_flat(input)) {
   start_ = std::chrono::steady_clock::now();
+  // More threads than cores is allowed (oversubscribed), e.g. to show that
+  // the result does not depend on the thread count.
+  if (options_.threads > tbb::info::default_concurrency())
+    parallelism_ = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                          static_cast<std::size_t>(options_.threads));
+  arena_ = options_.threads > 0 ? std::make_unique<tbb::task_arena>(options_.threads)
+                                : std::make_unique<tbb::task_arena>();
   boundary_.init(mesh_, *surface_);
   report_.in = summarize(mesh_, options_.max_angle);
   bounds_.max_angle = options_.max_angle;
@@ -71,7 +82,31 @@ bool Remesher::out_of_time() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() > options_.time_limit;
 }
 
+int patch_rings(Operator op, bool wide, int shake_rings) {
+  // Two patches may run together when no vertex one writes (or of a triangle
+  // it writes) is within reach of what the other reads: graph distance above
+  // write reach + read reach. Disjoint balls of radius r guarantee a
+  // distance of 2r + 1, so r = ceil((write + read) / 2):
+  //   relocation writes the vertex (0) and reads its star's stars (2): r = 1;
+  //   ejection and injection write triangles out to ring 2 and read ring 2: r = 2;
+  //   attractor and repeller pulls add a ring to both: r = 3;
+  //   wider voids add one more; shaking ring s writes ring s and reads ring
+  //   s + 2, so it needs s + 1.
+  int rings = 1;
+  if (op == Operator::Ejection || op == Operator::Injection) rings = 2;
+  if (op == Operator::AttractorEjection || op == Operator::RepellerInjection) rings = 3;
+  if (wide) ++rings;
+  if (shake_rings > 0) rings = std::max(rings, shake_rings + 1);
+  return rings;
+}
+
 PassResult Remesher::run_pass(Operator op) {
+  PassResult result;
+  arena_->execute([&] { result = run_pass_here(op); });
+  return result;
+}
+
+PassResult Remesher::run_pass_here(Operator op) {
   PassResult result;
   result.op = op;
   const double cos_bad = cos_degrees(bounds_.max_angle);
@@ -92,6 +127,10 @@ PassResult Remesher::run_pass(Operator op) {
   sampler.levels += boost;
   sampler.successes += boost;
   const bool relax = state_.effort >= options_.stuck_rounds_before_relaxing;
+  const bool shake = state_.effort >= options_.stuck_rounds_before_shaking;
+  // The longer a triangle resists, the wider the shaken neighbourhood.
+  const int shake_rings = state_.effort >= options_.stuck_rounds_before_shaking + 3 ? 2 : 1;
+  const bool wide = state_.effort >= 1;
 
   // Stuck triangles sit on sharp features more often than not: allow the new
   // triangles to turn further from the removed ones (never a flip).
@@ -101,45 +140,103 @@ PassResult Remesher::run_pass(Operator op) {
     bounds.crease_angle = 75.0;
     bounds.finalize();
   }
-  OperatorContext ctx{mesh_, *surface_, boundary_, bounds, sampler, AcceptMode::Strict, state_.effort >= 1, 0};
   const uint64_t pass_key = static_cast<uint64_t>(state_.operator_pass);
   // Keep the vertex count near the input's: a remesher that halves or
   // doubles the mesh has changed the user's resolution.
   const bool removes = op == Operator::Ejection || op == Operator::AttractorEjection;
   const bool adds = op == Operator::Injection || op == Operator::RepellerInjection;
   const double v_in = static_cast<double>(report_.in.vertices);
-  auto within_budget = [&] {
+  auto budget = [&]() -> int64_t {
     const double v = mesh_.live_vertices();
-    if (removes) return v - 1 >= (1.0 - options_.vertex_budget) * v_in;
-    if (adds) return v + 1 <= (1.0 + options_.vertex_budget) * v_in;
-    return true;
+    if (removes) return static_cast<int64_t>(std::floor(v - (1.0 - options_.vertex_budget) * v_in));
+    if (adds) return static_cast<int64_t>(std::floor((1.0 + options_.vertex_budget) * v_in - v));
+    return std::numeric_limits<int64_t>::max();
   };
-  std::size_t visited = 0;
-  for (const auto& [c, t] : bad) {
-    if ((++visited & 255) == 0 && (out_of_time() || (should_stop && should_stop()))) {
+
+  // Rounds of independent patches: each round takes the candidates whose
+  // patches no earlier candidate claims, edits them in parallel, and leaves
+  // the rest for the next round.
+  const int rings = patch_rings(op, wide, shake ? shake_rings : 0);
+  std::vector<int32_t> pending;
+  pending.reserve(bad.size());
+  for (const auto& entry : bad) pending.push_back(entry.second);
+  std::vector<int32_t> chosen, rest;
+  std::vector<uint8_t> taken;
+  struct Outcome {
+    uint8_t ok = 0;
+    int64_t darts = 0;
+    std::vector<int32_t> spare_faces, spare_vertices;
+    int32_t face_change = 0, vertex_change = 0;
+  };
+  std::vector<Outcome> outcomes;
+  while (!pending.empty()) {
+    if (out_of_time() || (should_stop && should_stop())) {
       stopped_ = true;
       break;
     }
-    if (!mesh_.face_alive(t) || smallest_cosine(mesh_, t) >= cos_bad) continue;
-    if (!within_budget()) break;
-    RandomStream rng(options_.seed, pass_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op));
-    ++result.counters.attempts;
-    ctx.mode = AcceptMode::Strict;
-    bool ok = apply_operator(op, ctx, t, rng);
-    if (!ok && relax && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) {
-      ctx.mode = AcceptMode::Improving;
-      ok = apply_operator(op, ctx, t, rng);
+    // Candidates fixed or removed by earlier rounds drop out.
+    rest.clear();
+    for (int32_t t : pending)
+      if (mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) rest.push_back(t);
+    pending.swap(rest);
+    if (pending.empty()) break;
+    selector_.select(mesh_, pending, rings, taken);
+    chosen.clear();
+    rest.clear();
+    for (std::size_t i = 0; i < pending.size(); ++i) (taken[i] ? chosen : rest).push_back(pending[i]);
+    const int64_t allowed = budget();
+    if (allowed <= 0) break;
+    if (static_cast<int64_t>(chosen.size()) > allowed) {
+      chosen.resize(static_cast<std::size_t>(allowed));
+      rest.clear();  // the budget is spent: this pass ends with this round
     }
-    // Still stuck after several fruitless rounds: change the neighbourhood
-    // without making anything worse, so the next passes see a new problem.
-    if (!ok && state_.effort >= options_.stuck_rounds_before_shaking && mesh_.face_alive(t)) {
-      ctx.mode = AcceptMode::Strict;
-      shake_neighbourhood(ctx, t, rng);
-      ok = mesh_.face_alive(t) && smallest_cosine(mesh_, t) >= cos_bad;
+
+    // Each patch gets its own slots: at most two more triangles and one more
+    // vertex than it frees.
+    const int32_t n = static_cast<int32_t>(chosen.size());
+    const std::vector<int32_t> face_slots = mesh_.take_dead_faces(2 * n);
+    const std::vector<int32_t> vertex_slots = mesh_.take_dead_vertices(n);
+    if (boundary_.segment_of_vertex.size() < static_cast<std::size_t>(mesh_.vertex_slots()))
+      boundary_.segment_of_vertex.resize(static_cast<std::size_t>(mesh_.vertex_slots()), -1);
+    outcomes.assign(chosen.size(), Outcome{});
+    tbb::parallel_for(tbb::blocked_range<int32_t>(0, n, 1), [&](const tbb::blocked_range<int32_t>& range) {
+      for (int32_t i = range.begin(); i < range.end(); ++i) {
+        const int32_t t = chosen[i];
+        SlotAllocator slots(mesh_, {face_slots[2 * i], face_slots[2 * i + 1]}, {vertex_slots[i]});
+        OperatorContext ctx{mesh_, *surface_, boundary_, bounds, sampler, AcceptMode::Strict, wide, 0, &slots};
+        RandomStream rng(options_.seed, pass_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op));
+        bool ok = apply_operator(op, ctx, t, rng);
+        if (!ok && relax && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) {
+          ctx.mode = AcceptMode::Improving;
+          ok = apply_operator(op, ctx, t, rng);
+        }
+        // Still stuck after several fruitless rounds: change the neighbourhood
+        // without making anything worse, so the next passes see a new problem.
+        if (!ok && shake && mesh_.face_alive(t)) {
+          ctx.mode = AcceptMode::Strict;
+          shake_neighbourhood(ctx, t, shake_rings, rng);
+          ok = mesh_.face_alive(t) && smallest_cosine(mesh_, t) >= cos_bad;
+        }
+        Outcome& o = outcomes[i];
+        o.ok = ok;
+        o.darts = ctx.darts;
+        o.spare_faces = slots.spare_faces();
+        o.spare_vertices = slots.spare_vertices();
+        o.face_change = slots.face_change();
+        o.vertex_change = slots.vertex_change();
+      }
+    });
+    // Settle in patch order, so the free lists are the same with any thread count.
+    for (const Outcome& o : outcomes) {
+      ++result.counters.attempts;
+      result.counters.successes += o.ok;
+      report_.darts += o.darts;
+      mesh_.add_live(o.face_change, o.vertex_change);
+      for (int32_t f : o.spare_faces) mesh_.return_dead_face(f);
+      for (int32_t v : o.spare_vertices) mesh_.return_dead_vertex(v);
     }
-    if (ok) ++result.counters.successes;
+    pending.swap(rest);
   }
-  report_.darts += ctx.darts;
   result.obtuse_after = count_bad();
   auto& total = state_.counters[static_cast<int>(op)];
   total.attempts += result.counters.attempts;
@@ -148,6 +245,12 @@ PassResult Remesher::run_pass(Operator op) {
 }
 
 RemeshReport Remesher::run(Schedule& schedule) {
+  RemeshReport report;
+  arena_->execute([&] { report = run_here(schedule); });
+  return report;
+}
+
+RemeshReport Remesher::run_here(Schedule& schedule) {
   int64_t obtuse_at_round_start = state_.obtuse;
   report_.stop_reason = "non-obtuse";
   while (state_.obtuse > 0) {

@@ -7,6 +7,11 @@
 #include <functional>
 #include <memory>
 
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <tbb/task_arena.h>
+
+#include "engine/patch_selection.h"
 #include "engine/remesh_options.h"
 #include "engine/schedule.h"
 #include "kernels/operator.h"
@@ -48,6 +53,8 @@ class Remesher {
 
  private:
   bool out_of_time() const;
+  PassResult run_pass_here(Operator op);
+  RemeshReport run_here(Schedule& schedule);
 
   RemeshOptions options_;
   std::unique_ptr<SurfaceIndex> surface_;
@@ -58,6 +65,9 @@ class Remesher {
   RemeshReport report_;
   std::chrono::steady_clock::time_point start_;
   bool stopped_ = false;
+  PatchSelector selector_;
+  std::unique_ptr<tbb::global_control> parallelism_;
+  std::unique_ptr<tbb::task_arena> arena_;
 };
 
 }  // namespace ninety

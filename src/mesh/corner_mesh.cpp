@@ -126,18 +126,55 @@ int32_t CornerMesh::allocate_vertex() {
   return vertex_slots() - 1;
 }
 
-void CornerMesh::free_face(int32_t t) {
-  --live_faces_;
+void CornerMesh::clear_face(int32_t t) {
   for (int k = 0; k < 3; ++k) {
     V[3 * t + k] = -1;
     O[3 * t + k] = -1;
   }
+}
+
+void CornerMesh::free_face(int32_t t) {
+  --live_faces_;
+  clear_face(t);
   free_faces_.push_back(t);
+}
+
+std::vector<int32_t> CornerMesh::take_dead_faces(int32_t count) {
+  std::vector<int32_t> out;
+  out.reserve(count);
+  while (static_cast<int32_t>(out.size()) < count && !free_faces_.empty()) {
+    out.push_back(free_faces_.back());
+    free_faces_.pop_back();
+  }
+  const int32_t missing = count - static_cast<int32_t>(out.size());
+  const int32_t first = face_slots();
+  V.resize(V.size() + 3 * static_cast<std::size_t>(missing), -1);
+  O.resize(O.size() + 3 * static_cast<std::size_t>(missing), -1);
+  for (int32_t i = 0; i < missing; ++i) out.push_back(first + i);
+  return out;
+}
+
+std::vector<int32_t> CornerMesh::take_dead_vertices(int32_t count) {
+  std::vector<int32_t> out;
+  out.reserve(count);
+  while (static_cast<int32_t>(out.size()) < count && !free_vertices_.empty()) {
+    out.push_back(free_vertices_.back());
+    free_vertices_.pop_back();
+  }
+  const int32_t missing = count - static_cast<int32_t>(out.size());
+  const int32_t first = vertex_slots();
+  const std::size_t n = x.size() + static_cast<std::size_t>(missing);
+  x.resize(n, 0);
+  y.resize(n, 0);
+  z.resize(n, 0);
+  vertex_corner.resize(n, -1);
+  for (int32_t i = 0; i < missing; ++i) out.push_back(first + i);
+  return out;
 }
 
 void CornerMesh::free_vertex(int32_t v) {
   --live_vertices_;
-  vertex_corner[v] = -1;
+  clear_vertex(v);
   free_vertices_.push_back(v);
 }
 

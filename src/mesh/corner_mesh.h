@@ -63,6 +63,21 @@ class CornerMesh {
   // Reserve capacity so that allocations in a pass do not reallocate.
   void reserve_slots(int32_t faces, int32_t vertices);
 
+  // For parallel edits (see SlotAllocator): take `count` dead slots, from the
+  // free lists first and then new ones at the end, in a fixed order.
+  std::vector<int32_t> take_dead_faces(int32_t count);
+  std::vector<int32_t> take_dead_vertices(int32_t count);
+  // Mark a slot dead without touching the free lists or the live counts.
+  void clear_face(int32_t t);
+  void clear_vertex(int32_t v) { vertex_corner[v] = -1; }
+  // Hand dead slots back to the free lists; settle the live counts.
+  void return_dead_face(int32_t t) { free_faces_.push_back(t); }
+  void return_dead_vertex(int32_t v) { free_vertices_.push_back(v); }
+  void add_live(int32_t faces, int32_t vertices) {
+    live_faces_ += faces;
+    live_vertices_ += vertices;
+  }
+
  private:
   std::vector<int32_t> free_faces_, free_vertices_;
   int32_t live_faces_ = 0, live_vertices_ = 0;

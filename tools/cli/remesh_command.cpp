@@ -57,7 +57,12 @@ int remesh_command(int argc, char** argv) {
   const std::string schedule_name = args.text("schedule", "fixed");
   // fixed, random or a trained policy file (rl/schedule_factory.h); made
   // before any work so a bad name or a corrupt policy fails at once.
-  std::unique_ptr<Schedule> schedule = rl::make_schedule(schedule_name, opt.seed);
+  std::unique_ptr<Schedule> schedule;
+  try {
+    schedule = rl::make_schedule(schedule_name, opt.seed);
+  } catch (const InputError& e) {
+    throw InputError(std::string("option --schedule: ") + e.what());
+  }
   const std::string report_path = args.text("report", "");
 
   check_output_differs_from_input(in, out);
