@@ -14,7 +14,7 @@ std::unique_ptr<Schedule> make_schedule(const std::string& name_or_path, uint64_
   if (!std::filesystem::exists(name_or_path))
     throw InputError("schedule '" + name_or_path +
                      "' is neither fixed, random nor an existing policy file (POLICY.json from ninety train)");
-  return std::make_unique<LearnedSchedule>(load_policy(name_or_path),
+  return std::make_unique<LearnedSchedule>(load_policy(name_or_path), seed,
                                            std::filesystem::path(name_or_path).stem().string());
 }
 

@@ -54,6 +54,14 @@ TEST_CASE("rl: a policy file round-trips and decides the same") {
   CHECK(decisions(b, mesh) == ops);
   CHECK(decisions(*from_file, mesh) == ops);
   CHECK(decisions(a, mesh) == ops);  // a schedule object can be reused for another run
+
+  // An actor-critic policy samples its softmax: the same file and seed decide the same.
+  Policy actor = p;
+  actor.output_kind = "actor";
+  const std::string actor_path = (dir / "actor.json").string();
+  save_policy(actor_path, actor);
+  auto c = make_schedule(actor_path, 7), d = make_schedule(actor_path, 7);
+  CHECK(decisions(*c, mesh) == decisions(*d, mesh));
   std::filesystem::remove_all(dir);
 }
 
