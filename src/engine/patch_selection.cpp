@@ -1,4 +1,4 @@
-// Independent sets of patches for parallel passes (see patch_selection.h).
+// Greedy coloring of candidate patches for parallel passes (see patch_selection.h).
 #include "engine/patch_selection.h"
 
 #include <tbb/blocked_range.h>
@@ -6,7 +6,6 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <limits>
 
 namespace ninety {
 
@@ -61,41 +60,37 @@ void patch_vertices(const CornerMesh& mesh, int32_t t, int rings, std::vector<in
   std::sort(out.begin(), out.end());
 }
 
-void PatchSelector::select(const CornerMesh& mesh, const std::vector<int32_t>& faces, int rings,
-                           std::vector<uint8_t>& taken) {
-  const std::size_t nv = static_cast<std::size_t>(mesh.vertex_slots());
-  constexpr int32_t kFree = std::numeric_limits<int32_t>::max();
-  if (size_ < nv) {
-    owner_.reset(new std::atomic<int32_t>[nv]);
-    size_ = nv;
-    for (std::size_t v = 0; v < nv; ++v) owner_[v].store(kFree, std::memory_order_relaxed);
-  }
-  const int32_t n = static_cast<int32_t>(faces.size());
-  taken.assign(faces.size(), 0);
-  // The patches are walked once and kept for the three sweeps.
-  std::vector<std::vector<int32_t>> patches(faces.size());
-  tbb::parallel_for(tbb::blocked_range<int32_t>(0, n, 256), [&](const tbb::blocked_range<int32_t>& range) {
+void PatchColoring::build(const CornerMesh& mesh, const std::vector<int32_t>& faces, int rings) {
+  const std::size_t n = faces.size();
+  // Walk every patch in parallel, then lay them out in candidate order.
+  std::vector<std::vector<int32_t>> patches(n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& range) {
     RingWalker& walker = walkers().local();
-    for (int32_t i = range.begin(); i < range.end(); ++i) {
-      walker.walk(mesh, faces[i], rings, patches[i]);
-      for (int32_t v : patches[i]) {
-        int32_t cur = owner_[v].load(std::memory_order_relaxed);
-        while (i < cur && !owner_[v].compare_exchange_weak(cur, i, std::memory_order_relaxed)) {
-        }
-      }
-    }
+    for (std::size_t i = range.begin(); i < range.end(); ++i) walker.walk(mesh, faces[i], rings, patches[i]);
   });
-  tbb::parallel_for(tbb::blocked_range<int32_t>(0, n, 256), [&](const tbb::blocked_range<int32_t>& range) {
-    for (int32_t i = range.begin(); i < range.end(); ++i) {
-      bool all = true;
-      for (int32_t v : patches[i]) all = all && owner_[v].load(std::memory_order_relaxed) == i;
-      taken[i] = all;
-    }
+  offset_.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) offset_[i + 1] = offset_[i] + patches[i].size();
+  vertices_.resize(offset_[n]);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t i = range.begin(); i < range.end(); ++i)
+      std::copy(patches[i].begin(), patches[i].end(), vertices_.begin() + static_cast<std::ptrdiff_t>(offset_[i]));
   });
-  tbb::parallel_for(tbb::blocked_range<int32_t>(0, n, 256), [&](const tbb::blocked_range<int32_t>& range) {
-    for (int32_t i = range.begin(); i < range.end(); ++i)
-      for (int32_t v : patches[i]) owner_[v].store(kFree, std::memory_order_relaxed);
-  });
+  patches.clear();
+
+  // Greedy: the smallest color no earlier patch sharing a vertex has.
+  if (used_.size() < static_cast<std::size_t>(mesh.vertex_slots())) used_.resize(mesh.vertex_slots(), 0);
+  color_.assign(n, -1);
+  colors_ = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    uint64_t taken = 0;
+    for (const int32_t* v = patch_begin(i); v != patch_end(i); ++v) taken |= used_[*v];
+    if (~taken == 0) continue;
+    const int c = __builtin_ctzll(~taken);
+    color_[i] = c;
+    colors_ = std::max(colors_, c + 1);
+    for (const int32_t* v = patch_begin(i); v != patch_end(i); ++v) used_[*v] |= uint64_t{1} << c;
+  }
+  for (int32_t v : vertices_) used_[v] = 0;
 }
 
 }  // namespace ninety

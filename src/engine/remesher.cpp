@@ -153,89 +153,135 @@ PassResult Remesher::run_pass_here(Operator op) {
     return std::numeric_limits<int64_t>::max();
   };
 
-  // Rounds of independent patches: each round takes the candidates whose
-  // patches no earlier candidate claims, edits them in parallel, and leaves
-  // the rest for the next round.
+  // Color classes of disjoint patches, run class by class, each class in
+  // parallel. Candidates are colored in chunks (bounded memory); a candidate
+  // whose patch an earlier class's topology edit touched waits for the next
+  // coloring, as does one left without a color.
   const int rings = patch_rings(op, wide, shake ? shake_rings : 0);
+  constexpr std::size_t kChunk = 1 << 18;
   std::vector<int32_t> pending;
   pending.reserve(bad.size());
   for (const auto& entry : bad) pending.push_back(entry.second);
-  std::vector<int32_t> chosen, rest;
-  std::vector<uint8_t> taken;
+  std::vector<int32_t> chunk, later, members;
   struct Outcome {
-    uint8_t ok = 0;
+    uint8_t ok = 0, edited = 0;
     int64_t darts = 0;
     std::vector<int32_t> spare_faces, spare_vertices;
     int32_t face_change = 0, vertex_change = 0;
   };
   std::vector<Outcome> outcomes;
-  while (!pending.empty()) {
+  if (dirty_.size() < static_cast<std::size_t>(mesh_.vertex_slots())) dirty_.resize(mesh_.vertex_slots(), 0);
+  bool budget_spent = false;
+  while (!pending.empty() && !budget_spent) {
     if (out_of_time() || (should_stop && should_stop())) {
       stopped_ = true;
       break;
     }
-    // Candidates fixed or removed by earlier rounds drop out.
-    rest.clear();
-    for (int32_t t : pending)
-      if (mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) rest.push_back(t);
-    pending.swap(rest);
-    if (pending.empty()) break;
-    selector_.select(mesh_, pending, rings, taken);
-    chosen.clear();
-    rest.clear();
-    for (std::size_t i = 0; i < pending.size(); ++i) (taken[i] ? chosen : rest).push_back(pending[i]);
-    const int64_t allowed = budget();
-    if (allowed <= 0) break;
-    if (static_cast<int64_t>(chosen.size()) > allowed) {
-      chosen.resize(static_cast<std::size_t>(allowed));
-      rest.clear();  // the budget is spent: this pass ends with this round
+    // The next chunk, in priority order, of candidates that are still bad.
+    chunk.clear();
+    later.clear();
+    std::size_t next = 0;
+    for (; next < pending.size() && chunk.size() < kChunk; ++next) {
+      const int32_t t = pending[next];
+      if (mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) chunk.push_back(t);
     }
-
-    // Each patch gets its own slots: at most two more triangles and one more
-    // vertex than it frees.
-    const int32_t n = static_cast<int32_t>(chosen.size());
-    const std::vector<int32_t> face_slots = mesh_.take_dead_faces(2 * n);
-    const std::vector<int32_t> vertex_slots = mesh_.take_dead_vertices(n);
-    if (boundary_.segment_of_vertex.size() < static_cast<std::size_t>(mesh_.vertex_slots()))
-      boundary_.segment_of_vertex.resize(static_cast<std::size_t>(mesh_.vertex_slots()), -1);
-    outcomes.assign(chosen.size(), Outcome{});
-    tbb::parallel_for(tbb::blocked_range<int32_t>(0, n, 1), [&](const tbb::blocked_range<int32_t>& range) {
-      for (int32_t i = range.begin(); i < range.end(); ++i) {
-        const int32_t t = chosen[i];
-        SlotAllocator slots(mesh_, {face_slots[2 * i], face_slots[2 * i + 1]}, {vertex_slots[i]});
-        OperatorContext ctx{mesh_, *surface_, boundary_, bounds, sampler, AcceptMode::Strict, wide, 0, &slots};
-        RandomStream rng(options_.seed, pass_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op));
-        bool ok = apply_operator(op, ctx, t, rng);
-        if (!ok && relax && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) {
-          ctx.mode = AcceptMode::Improving;
-          ok = apply_operator(op, ctx, t, rng);
-        }
-        // Still stuck after several fruitless rounds: change the neighbourhood
-        // without making anything worse, so the next passes see a new problem.
-        if (!ok && shake && mesh_.face_alive(t)) {
-          ctx.mode = AcceptMode::Strict;
-          shake_neighbourhood(ctx, t, shake_rings, rng);
-          ok = mesh_.face_alive(t) && smallest_cosine(mesh_, t) >= cos_bad;
-        }
-        Outcome& o = outcomes[i];
-        o.ok = ok;
-        o.darts = ctx.darts;
-        o.spare_faces = slots.spare_faces();
-        o.spare_vertices = slots.spare_vertices();
-        o.face_change = slots.face_change();
-        o.vertex_change = slots.vertex_change();
+    if (chunk.empty()) break;
+    coloring_.build(mesh_, chunk, rings);
+    std::vector<uint8_t> deferred(chunk.size(), 0);
+    if (++dirty_generation_ == 0) {
+      std::fill(dirty_.begin(), dirty_.end(), 0);
+      dirty_generation_ = 1;
+    }
+    for (int32_t color = 0; color < coloring_.colors() && !budget_spent; ++color) {
+      if (out_of_time() || (should_stop && should_stop())) {
+        stopped_ = true;
+        break;
       }
-    });
-    // Settle in patch order, so the free lists are the same with any thread count.
-    for (const Outcome& o : outcomes) {
-      ++result.counters.attempts;
-      result.counters.successes += o.ok;
-      report_.darts += o.darts;
-      mesh_.add_live(o.face_change, o.vertex_change);
-      for (int32_t f : o.spare_faces) mesh_.return_dead_face(f);
-      for (int32_t v : o.spare_vertices) mesh_.return_dead_vertex(v);
+      members.clear();
+      for (std::size_t i = 0; i < chunk.size(); ++i) {
+        if (coloring_.color(i) != color) continue;
+        bool touched = false;
+        for (const int32_t* v = coloring_.patch_begin(i); v != coloring_.patch_end(i); ++v)
+          touched = touched || (static_cast<std::size_t>(*v) < dirty_.size() && dirty_[*v] == dirty_generation_);
+        if (touched)
+          deferred[i] = 1;
+        else
+          members.push_back(static_cast<int32_t>(i));
+      }
+      const int64_t allowed = budget();
+      if (allowed <= 0) {
+        budget_spent = true;
+        break;
+      }
+      if (static_cast<int64_t>(members.size()) > allowed) {
+        members.resize(static_cast<std::size_t>(allowed));
+        budget_spent = true;
+      }
+      // Each patch gets its own slots: at most two more triangles and one
+      // more vertex than it frees.
+      const int32_t n = static_cast<int32_t>(members.size());
+      const std::vector<int32_t> face_slots = mesh_.take_dead_faces(2 * n);
+      const std::vector<int32_t> vertex_slots = mesh_.take_dead_vertices(n);
+      if (boundary_.segment_of_vertex.size() < static_cast<std::size_t>(mesh_.vertex_slots()))
+        boundary_.segment_of_vertex.resize(static_cast<std::size_t>(mesh_.vertex_slots()), -1);
+      outcomes.assign(members.size(), Outcome{});
+      tbb::parallel_for(tbb::blocked_range<int32_t>(0, n, 1), [&](const tbb::blocked_range<int32_t>& range) {
+        for (int32_t j = range.begin(); j < range.end(); ++j) {
+          const int32_t t = chunk[members[j]];
+          Outcome& o = outcomes[j];
+          if (!mesh_.face_alive(t) || smallest_cosine(mesh_, t) >= cos_bad) continue;
+          SlotAllocator slots(mesh_, {face_slots[2 * j], face_slots[2 * j + 1]}, {vertex_slots[j]});
+          OperatorContext ctx{mesh_, *surface_, boundary_, bounds, sampler, AcceptMode::Strict, wide, 0, &slots};
+          RandomStream rng(options_.seed, pass_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op));
+          bool ok = apply_operator(op, ctx, t, rng);
+          if (!ok && relax && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) {
+            ctx.mode = AcceptMode::Improving;
+            ok = apply_operator(op, ctx, t, rng);
+          }
+          // Still stuck after several fruitless rounds: change the
+          // neighbourhood without making anything worse.
+          if (!ok && shake && mesh_.face_alive(t)) {
+            ctx.mode = AcceptMode::Strict;
+            shake_neighbourhood(ctx, t, shake_rings, rng);
+            ok = mesh_.face_alive(t) && smallest_cosine(mesh_, t) >= cos_bad;
+          }
+          o.ok = ok;
+          o.edited = slots.edited();
+          o.darts = ctx.darts + 1;  // +1 marks an attempt
+          o.spare_faces = slots.spare_faces();
+          o.spare_vertices = slots.spare_vertices();
+          o.face_change = slots.face_change();
+          o.vertex_change = slots.vertex_change();
+        }
+      });
+      // Settle in patch order, so the free lists are the same with any thread count.
+      if (dirty_.size() < static_cast<std::size_t>(mesh_.vertex_slots())) dirty_.resize(mesh_.vertex_slots(), 0);
+      for (int32_t j = 0; j < n; ++j) {
+        Outcome& o = outcomes[j];
+        if (o.darts == 0) {  // no longer bad when its class came
+          mesh_.return_dead_face(face_slots[2 * j]);
+          mesh_.return_dead_face(face_slots[2 * j + 1]);
+          mesh_.return_dead_vertex(vertex_slots[j]);
+          continue;
+        }
+        ++result.counters.attempts;
+        result.counters.successes += o.ok;
+        report_.darts += o.darts - 1;
+        mesh_.add_live(o.face_change, o.vertex_change);
+        for (int32_t f : o.spare_faces) mesh_.return_dead_face(f);
+        for (int32_t v : o.spare_vertices) mesh_.return_dead_vertex(v);
+        if (o.edited) {
+          const std::size_t i = static_cast<std::size_t>(members[j]);
+          for (const int32_t* v = coloring_.patch_begin(i); v != coloring_.patch_end(i); ++v)
+            dirty_[*v] = dirty_generation_;
+        }
+      }
     }
-    pending.swap(rest);
+    // Deferred and uncolored candidates go first next time, in their order.
+    for (std::size_t i = 0; i < chunk.size(); ++i)
+      if (deferred[i] || coloring_.color(i) < 0) later.push_back(chunk[i]);
+    later.insert(later.end(), pending.begin() + static_cast<std::ptrdiff_t>(next), pending.end());
+    pending.swap(later);
   }
   result.obtuse_after = count_bad();
   auto& total = state_.counters[static_cast<int>(op)];

@@ -65,7 +65,9 @@ class Remesher {
   RemeshReport report_;
   std::chrono::steady_clock::time_point start_;
   bool stopped_ = false;
-  PatchSelector selector_;
+  PatchColoring coloring_;
+  std::vector<uint32_t> dirty_;  // vertex slots touched by this coloring's edits
+  uint32_t dirty_generation_ = 0;
   std::unique_ptr<tbb::global_control> parallelism_;
   std::unique_ptr<tbb::task_arena> arena_;
 };

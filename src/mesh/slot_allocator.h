@@ -22,20 +22,24 @@ class SlotAllocator {
       : mesh_(mesh), local_(true), faces_(std::move(faces)), vertices_(std::move(vertices)) {}
 
   int32_t take_face() {
+    edited_ = true;
     if (!local_) return mesh_.allocate_face();
     return pop(faces_, face_change_);
   }
   int32_t take_vertex() {
+    edited_ = true;
     if (!local_) return mesh_.allocate_vertex();
     return pop(vertices_, vertex_change_);
   }
   void release_face(int32_t t) {
+    edited_ = true;
     if (!local_) return mesh_.free_face(t);
     mesh_.clear_face(t);
     faces_.push_back(t);
     --face_change_;
   }
   void release_vertex(int32_t v) {
+    edited_ = true;
     if (!local_) return mesh_.free_vertex(v);
     mesh_.clear_vertex(v);
     vertices_.push_back(v);
@@ -46,6 +50,8 @@ class SlotAllocator {
   const std::vector<int32_t>& spare_faces() const { return faces_; }
   const std::vector<int32_t>& spare_vertices() const { return vertices_; }
   int32_t face_change() const { return face_change_; }
+  // True once any slot was taken or released: the topology changed.
+  bool edited() const { return edited_; }
   int32_t vertex_change() const { return vertex_change_; }
 
  private:
@@ -61,6 +67,7 @@ class SlotAllocator {
   bool local_;
   std::vector<int32_t> faces_, vertices_;
   int32_t face_change_ = 0, vertex_change_ = 0;
+  bool edited_ = false;
 };
 
 }  // namespace ninety
