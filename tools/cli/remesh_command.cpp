@@ -1,6 +1,9 @@
 // `ninety remesh IN -o OUT ...`: makes a mesh non-obtuse (see README.md).
 #include <cctype>
+#include <chrono>
 #include <cmath>
+#include <memory>
+#include <stdexcept>
 #include <filesystem>
 #include <cstdio>
 #include <memory>
@@ -8,12 +11,14 @@
 
 #include "arguments.h"
 #include "commands.h"
+#include "engine/pass_checker.h"
 #include "engine/remesher.h"
 #include "io/read_mesh.h"
 #include "io/write_mesh.h"
 #include "mesh/input_error.h"
 #include "quality/mesh_validation.h"
 #include "report_json.h"
+#include "stop_signals.h"
 #include "rl/schedule_factory.h"
 
 namespace ninety::cli {
@@ -34,10 +39,13 @@ void check_output_target(const std::string& path, bool is_mesh) {
 }  // namespace
 
 int remesh_command(int argc, char** argv) {
+  // SIGINT/SIGTERM end the run at the next safe point (between operators);
+  // the mesh so far is written, which keeps the contract like any other.
+  install_stop_signals();
   Arguments args(argc, argv, 2,
                  {"output", "max-angle", "min-angle", "seed", "max-passes", "time-limit", "report", "threads",
                   "darts", "schedule", "relax-after"},
-                 {"quiet"});
+                 {"quiet", "check"});
   if (args.positional().size() != 1) throw InputError("remesh needs exactly one input mesh (ninety remesh IN -o OUT)");
   const std::string in = args.positional()[0];
   const std::string out = args.text("output", "");
@@ -73,14 +81,25 @@ int remesh_command(int argc, char** argv) {
   FlatMesh input = read_mesh(in, &face_lines);
   validate_mesh(input, in, &face_lines);
 
+  const auto started = std::chrono::steady_clock::now();
   Remesher remesher(input, opt);
-  if (!opt.quiet)
-    remesher.on_pass = [&](const PassResult& pass, const ScheduleState& state) {
-      std::fprintf(stderr, "pass %4d %-19s obtuse %9lld -> %9lld  (%lld/%lld)\n", state.operator_pass,
+  remesher.should_stop = [] { return stop_requested(); };
+  std::unique_ptr<PassChecker> checker;
+  if (args.has("check")) checker = std::make_unique<PassChecker>(remesher);
+  remesher.on_pass = [&](const PassResult& pass, const ScheduleState& state) {
+    if (checker) {
+      const std::string broken = checker->check(remesher);
+      if (!broken.empty())
+        throw std::runtime_error("--check: after pass " + std::to_string(state.operator_pass) + " (" +
+                                 operator_name(pass.op) + "): " + broken);
+    }
+    if (!opt.quiet)
+      std::fprintf(stderr, "pass %4d %-19s obtuse %9lld -> %9lld  (%lld/%lld)  %8.2f s\n", state.operator_pass,
                    operator_name(pass.op), static_cast<long long>(pass.obtuse_before),
                    static_cast<long long>(pass.obtuse_after), static_cast<long long>(pass.counters.successes),
-                   static_cast<long long>(pass.counters.attempts));
-    };
+                   static_cast<long long>(pass.counters.attempts),
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  };
   RemeshReport report = remesher.run(*schedule);
 
   write_mesh(out, remesher.result());
@@ -94,7 +113,7 @@ int remesh_command(int argc, char** argv) {
                report.in.min_angle, report.out.min_angle, report.in.max_angle, report.out.max_angle, report.passes,
                report.seconds, report.stop_reason.c_str());
   if (report.stop_reason != "non-obtuse")
-    std::fprintf(stderr, "ninety remesh: stopped by %s with %lld obtuse triangles left; wrote the best mesh so far\n",
+    std::fprintf(stderr, "ninety remesh: stopped (%s) with %lld obtuse triangles left; wrote the best mesh so far\n",
                  report.stop_reason.c_str(), static_cast<long long>(report.out.obtuse));
   return report.stop_reason == "interrupted" ? 3 : 0;
 }
