@@ -1,0 +1,156 @@
+// ninety_bench: end-to-end throughput of `ninety remesh` (read, index,
+// passes, write), with 1 thread and with all threads in the same run, so the
+// speedup is a ratio of two measurements taken side by side. Each
+// configuration runs several times; medians are reported. Peak resident
+// memory comes from the child process's rusage. Prints JSON on stdout.
+//
+// usage: ninety_bench [--runs 3] [--data DIR] [--sizes 1000000,5000000]
+//                     [--time-limit SEC] [--only NAME] [--cli PATH]
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  double wall = 0;          // seconds, end to end
+  double peak_mib = 0;      // peak resident set of the child
+  nlohmann::json report;    // the remesh report
+};
+
+// Runs a command, returning its wall time and peak memory.
+Run spawn_and_measure(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  const auto start = std::chrono::steady_clock::now();
+  pid_t pid = 0;
+  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0)
+    throw std::runtime_error("cannot start " + args[0]);
+  int status = 0;
+  struct rusage usage {};
+  wait4(pid, &status, 0, &usage);
+  posix_spawn_file_actions_destroy(&actions);
+  Run r;
+  r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.peak_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  if (!WIFEXITED(status) || (WEXITSTATUS(status) != 0 && WEXITSTATUS(status) != 3))
+    throw std::runtime_error("failed: " + args[0] + " " + args[1] + " " + args[2]);
+  return r;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
+}
+
+std::string arg(int argc, char** argv, const std::string& name, const std::string& fallback) {
+  for (int i = 1; i + 1 < argc; ++i)
+    if (name == argv[i]) return argv[i + 1];
+  return fallback;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int runs = std::stoi(arg(argc, argv, "--runs", "3"));
+  const std::string data = arg(argc, argv, "--data", "../shared/data/meshimp");
+  const std::string sizes = arg(argc, argv, "--sizes", "1000000,5000000");
+  const std::string limit = arg(argc, argv, "--time-limit", "300");
+  const std::string only = arg(argc, argv, "--only", "");
+  const std::string cli = arg(argc, argv, "--cli", (fs::path(argv[0]).parent_path() / "ninety").string());
+  const unsigned all = std::max(1u, std::thread::hardware_concurrency());
+  const fs::path tmp = fs::temp_directory_path() / ("ninety-bench-" + std::to_string(getpid()));
+  fs::create_directories(tmp);
+
+  std::vector<std::pair<std::string, std::string>> meshes;  // name, path
+  if (fs::is_directory(data))
+    for (const auto& e : fs::directory_iterator(data))
+      if (e.path().extension() == ".obj") meshes.emplace_back(e.path().stem().string(), e.path().string());
+  std::sort(meshes.begin(), meshes.end());
+  // Generated inputs: a marching-cubes sphere and a jittered subdivision of dr_kiss.
+  std::stringstream list(sizes);
+  for (std::string s; std::getline(list, s, ',');) {
+    if (s.empty()) continue;
+    const std::string mc = (tmp / ("mc_sphere_" + s + ".ply")).string();
+    spawn_and_measure({cli, "gen", "sphere", "--size", s, "-o", mc});
+    meshes.emplace_back("mc_sphere_" + s, mc);
+    const std::string kiss = data + "/dr_kiss.obj";
+    if (fs::exists(kiss)) {
+      const std::string sub = (tmp / ("dr_kiss_subdiv_" + s + ".ply")).string();
+      spawn_and_measure({cli, "gen", "subdivide", "--input", kiss, "--size", s, "--jitter", "0.05", "-o", sub});
+      meshes.emplace_back("dr_kiss_subdiv_" + s, sub);
+    }
+  }
+
+  nlohmann::json out;
+  out["threads_all"] = all;
+  out["runs"] = runs;
+  double sum1 = 0, sum_all = 0;
+  for (const auto& [name, path] : meshes) {
+    if (!only.empty() && name.find(only) == std::string::npos) continue;
+    nlohmann::json entry;
+    entry["mesh"] = name;
+    for (unsigned threads : {1u, all}) {
+      std::vector<double> wall, mem;
+      nlohmann::json report;
+      for (int r = 0; r < runs; ++r) {
+        const std::string o = (tmp / "out.ply").string(), rep = (tmp / "report.json").string();
+        Run run = spawn_and_measure({cli, "remesh", path, "-o", o, "--report", rep, "--quiet", "--threads",
+                                     std::to_string(threads), "--time-limit", limit});
+        std::ifstream in(rep);
+        report = nlohmann::json::parse(in);
+        wall.push_back(run.wall);
+        mem.push_back(run.peak_mib);
+      }
+      const double faces = report["faces_in"].get<double>();
+      const double w = median(wall);
+      nlohmann::json m = {{"threads", threads},
+                          {"seconds_end_to_end", w},
+                          {"seconds_engine", report["seconds"]},
+                          {"input_triangles_per_second", faces / w},
+                          {"passes", report["passes"]},
+                          {"obtuse_in", report["obtuse_in"]},
+                          {"obtuse_out", report["obtuse_out"]},
+                          {"stop_reason", report["stop_reason"]},
+                          {"peak_resident_mib", median(mem)},
+                          {"bytes_per_input_triangle", median(mem) * 1048576.0 / faces}};
+      entry[threads == 1 ? "one_thread" : "all_threads"] = m;
+      // The reference's comparison: the 19 data-set meshes other than gargoyle.
+      const bool dataset = name.rfind("mc_", 0) != 0 && name.find("subdiv") == std::string::npos;
+      if (dataset && name != "gargoyle") (threads == 1 ? sum1 : sum_all) += w;
+    }
+    entry["speedup"] = entry["one_thread"]["seconds_end_to_end"].get<double>() /
+                       entry["all_threads"]["seconds_end_to_end"].get<double>();
+    std::fprintf(stderr, "%-28s %9.0f tri/s (1 thread) %9.0f tri/s (%u threads)  speedup %.2f  %6.0f MiB\n",
+                 name.c_str(), entry["one_thread"]["input_triangles_per_second"].get<double>(),
+                 entry["all_threads"]["input_triangles_per_second"].get<double>(), all, entry["speedup"].get<double>(),
+                 entry["all_threads"]["peak_resident_mib"].get<double>());
+    out["meshes"].push_back(entry);
+  }
+  out["dataset_without_gargoyle_seconds_one_thread"] = sum1;
+  out["dataset_without_gargoyle_seconds_all_threads"] = sum_all;
+  std::printf("%s\n", out.dump(1).c_str());
+  fs::remove_all(tmp);
+  return 0;
+}
