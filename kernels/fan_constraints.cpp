@@ -109,7 +109,7 @@ double FanConstraints::score(Vec3 p) const {
 double FanConstraints::score_relaxed(Vec3 p) const {
   const double cmin = bounds_.cos_min;
   int32_t obtuse = 0;
-  double worst_cos = -1.0, max_angle = 0;
+  double worst_cos = -1.0, largest_angle_cos = 1.0;
   for (int32_t i = 0; i < m_; ++i) {
     const Vec3 nrm = cross(e_[i], p - a_[i]);
     const double ln = norm(nrm);
@@ -125,10 +125,11 @@ double FanConstraints::score_relaxed(Vec3 p) const {
     const double c_small = std::max({cosines[0], cosines[1], cosines[2]});
     const double c_large = std::min({cosines[0], cosines[1], cosines[2]});
     if (c_small > cmin) return kReject;
-    if (c_large < bounds_.cos_max) ++obtuse;
-    max_angle = std::max(max_angle, std::acos(std::clamp(c_large, -1.0, 1.0)) / kDegree);
+    if (c_large < bounds_.cos_max && ++obtuse > old_obtuse_) return kReject;
+    largest_angle_cos = std::min(largest_angle_cos, c_large);
     worst_cos = std::max(worst_cos, c_small);
   }
+  const double max_angle = obtuse > 0 ? std::acos(std::clamp(largest_angle_cos, -1.0, 1.0)) / kDegree : 0.0;
   if (obtuse > old_obtuse_) return kReject;
   if (mode_ == AcceptMode::Improving && obtuse >= old_obtuse_) return kReject;
   if (obtuse > 0 && max_angle > std::max(old_max_angle_, bounds_.max_angle) - bounds_.margin) return kReject;

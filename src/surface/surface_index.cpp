@@ -102,6 +102,15 @@ SurfaceIndex::SurfaceIndex(const FlatMesh& input) : input_(input), embree_(new E
                                   (hi[2] - lo[2]) * (hi[2] - lo[2]))
                       : 0.0;
 
+  normals_.resize(3 * nf);
+  for (std::size_t t = 0; t < nf; ++t) {
+    const auto ti = static_cast<int32_t>(t);
+    const Vec3 n = normalized(cross(corner(ti, 1) - corner(ti, 0), corner(ti, 2) - corner(ti, 0)));
+    normals_[3 * t] = static_cast<float>(n.x);
+    normals_[3 * t + 1] = static_cast<float>(n.y);
+    normals_[3 * t + 2] = static_cast<float>(n.z);
+  }
+
   embree_->device = rtcNewDevice(nullptr);
   if (!embree_->device) throw std::runtime_error("Embree: cannot create a device");
   RTCDevice dev = embree_->device;
@@ -218,11 +227,6 @@ double SurfaceIndex::distance_to_boundary(Vec3 p) const {
     best = std::min(best, norm(c - p));
   }
   return best;
-}
-
-Vec3 SurfaceIndex::triangle_normal(int32_t t) const {
-  Vec3 a = corner(t, 0), b = corner(t, 1), c = corner(t, 2);
-  return normalized(cross(b - a, c - a));
 }
 
 Vec3 closest_point_on_segment(Vec3 p, Vec3 a, Vec3 b) {

@@ -37,7 +37,11 @@ class SurfaceIndex {
 
   Vec3 vertex(int32_t v) const { return {input_.x[v], input_.y[v], input_.z[v]}; }
   Vec3 corner(int32_t t, int k) const { return vertex(input_.faces[3 * t + k]); }
-  Vec3 triangle_normal(int32_t t) const;  // unit
+  // Unit normal, kept in single precision: it only steers which input
+  // triangles a sample may land on, never where the sample is.
+  Vec3 triangle_normal(int32_t t) const {
+    return {normals_[3 * t], normals_[3 * t + 1], normals_[3 * t + 2]};
+  }
   const FlatMesh& input() const { return input_; }
   // Boundary edges of the input as vertex pairs, oriented as in their face.
   const std::vector<int32_t>& boundary_segments() const { return boundary_segments_; }
@@ -47,6 +51,7 @@ class SurfaceIndex {
   struct Embree;
   FlatMesh input_;
   std::vector<int32_t> boundary_segments_;  // 2 per segment
+  std::vector<float> normals_;              // 3 per input triangle
   double bbox_diagonal_ = 0;
   std::unique_ptr<Embree> embree_;
 };
