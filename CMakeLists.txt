@@ -26,7 +26,8 @@ file(GLOB_RECURSE NINETY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cpp)
 add_library(ninety_engine STATIC ${NINETY_SOURCES})
 target_include_directories(ninety_engine PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(ninety_engine PUBLIC embree TBB::tbb Eigen3::Eigen Threads::Threads
   nlohmann_json::nlohmann_json)
 target_compile_options(ninety_engine PRIVATE ${NINETY_WARNINGS})
@@ -76,3 +77,100 @@ if(NINETY_BUILD_BENCH)
     target_compile_options(ninety_bench PRIVATE ${NINETY_WARNINGS})
   endif()
 endif()
+
+# ---------------------------------------------------------------------------
+# Public API, install rules, CMake package and Python bindings.
+# The public headers are include/ninety/*.h (standard library only, plus
+# Eigen in ninety/eigen.h); their implementation is src/api/*.cpp, compiled
+# into ninety_engine by its glob. `cmake --install` installs the headers, the
+# library (exported as ninety::ninety), the `ninety` program and
+# lib/cmake/ninety/ninetyConfig.cmake, so that a consumer can write
+#   find_package(ninety REQUIRED)
+#   target_link_libraries(app PRIVATE ninety::ninety)
+# The Python module is built only when pybind11 is found.
+# ---------------------------------------------------------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/api/api.cpp APPEND PROPERTY
+  COMPILE_DEFINITIONS NINETY_VERSION_STRING="${PROJECT_VERSION}")
+set_target_properties(ninety_engine PROPERTIES EXPORT_NAME ninety)
+add_library(ninety::ninety ALIAS ninety_engine)
+
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ninety
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(TARGETS ninety_engine EXPORT ninetyTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS ninety RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(NINETY_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/ninety)
+install(EXPORT ninetyTargets NAMESPACE ninety:: DESTINATION ${NINETY_CMAKE_INSTALL_DIR})
+configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/src/api/ninetyConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/ninetyConfig.cmake INSTALL_DESTINATION ${NINETY_CMAKE_INSTALL_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ninetyConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ninetyConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ninetyConfigVersion.cmake
+  DESTINATION ${NINETY_CMAKE_INSTALL_DIR})
+
+if(NINETY_BUILD_TESTS)
+  # Installs this build into a scratch prefix and builds and runs
+  # tests/cmake_consumer against it with find_package(ninety).
+  add_test(NAME "api: cmake consumer builds against an install tree"
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+      -DWORK_DIR=${CMAKE_BINARY_DIR}/api-consumer -DCXX=${CMAKE_CXX_COMPILER}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/cmake_consumer/run_consumer_test.cmake)
+endif()
+
+option(NINETY_BUILD_PYTHON "Build the Python module when pybind11 is found" ON)
+if(NINETY_BUILD_PYTHON)
+  # Python (interpreter and headers) first, so that a pybind11 without the
+  # Python headers skips the module instead of failing the configure.
+  find_package(Python 3.6 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+  if(Python_FOUND AND pybind11_FOUND)
+    message(STATUS "ninety: building the Python module (pybind11 ${pybind11_VERSION}, ${Python_EXECUTABLE})")
+    # A position-independent copy of the engine for the extension module
+    # (ninety_engine itself stays as it is).
+    add_library(ninety_engine_pic STATIC ${NINETY_SOURCES})
+    set_target_properties(ninety_engine_pic PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    target_include_directories(ninety_engine_pic PUBLIC
+      ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_link_libraries(ninety_engine_pic PUBLIC embree TBB::tbb Eigen3::Eigen Threads::Threads
+      nlohmann_json::nlohmann_json)
+    target_compile_options(ninety_engine_pic PRIVATE ${NINETY_WARNINGS})
+    # NO_EXTRAS: no LTO (its serial-LTRANS note would be the only linker
+    # noise of the build) and no strip; hidden visibility set here instead.
+    pybind11_add_module(ninety_python NO_EXTRAS ${CMAKE_CURRENT_SOURCE_DIR}/python/bindings.cpp)
+    set_target_properties(ninety_python PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+    target_link_libraries(ninety_python PRIVATE ninety_engine_pic)
+    target_compile_options(ninety_python PRIVATE ${NINETY_WARNINGS})
+    set(NINETY_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/ninety)
+    set_target_properties(ninety_python PROPERTIES OUTPUT_NAME _ninety
+      LIBRARY_OUTPUT_DIRECTORY ${NINETY_PYTHON_PACKAGE_DIR})
+    configure_file(${CMAKE_CURRENT_SOURCE_DIR}/python/ninety/__init__.py ${NINETY_PYTHON_PACKAGE_DIR}/__init__.py COPYONLY)
+    set(NINETY_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages CACHE STRING
+      "Where `cmake --install` puts the Python package ninety (relative to the prefix)")
+    install(TARGETS ninety_python LIBRARY DESTINATION ${NINETY_PYTHON_INSTALL_DIR}/ninety)
+    install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/python/ninety/__init__.py DESTINATION ${NINETY_PYTHON_INSTALL_DIR}/ninety)
+    if(NINETY_BUILD_TESTS)
+      execute_process(COMMAND ${Python_EXECUTABLE} -c "import numpy" RESULT_VARIABLE NINETY_NUMPY_MISSING
+        OUTPUT_QUIET ERROR_QUIET)
+      if(NINETY_NUMPY_MISSING)
+        message(STATUS "ninety: numpy not importable by ${Python_EXECUTABLE}; the Python test is not registered")
+      else()
+        add_test(NAME "api: python bindings"
+          COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_ninety.py
+          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+        set_tests_properties("api: python bindings" PROPERTIES
+          ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;NINETY_CLI=$<TARGET_FILE:ninety>")
+      endif()
+    endif()
+  else()
+    message(STATUS "ninety: pybind11 or the Python headers not found; the Python module is not built")
+  endif()
+endif()
+# --- end of the public API / install / Python block ---------------------------
