@@ -63,11 +63,8 @@ std::vector<SavedPosition> move_ring(OperatorContext& ctx, const VoidRegion& reg
 bool attractor_eject(OperatorContext& ctx, int32_t t, int32_t u, int32_t v, RandomStream& rng) {
   CornerMesh& mesh = ctx.mesh;
   if (mesh.is_boundary_vertex(u) || mesh.is_boundary_vertex(v)) return false;
-  std::vector<int32_t> faces, star_v;
-  vertex_star(mesh, u, faces);
-  vertex_star(mesh, v, star_v);
-  for (int32_t f : star_v)
-    if (std::find(faces.begin(), faces.end(), f) == faces.end()) faces.push_back(f);
+  std::vector<int32_t> faces;
+  edge_star(mesh, u, v, faces);
   VoidRegion region;
   if (!build_closed_void(mesh, faces, region) || region.interior.size() != 2) return false;
   const auto saved = move_ring(ctx, region, 0.5, rng);

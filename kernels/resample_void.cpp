@@ -38,11 +38,8 @@ bool resample_closed_void(OperatorContext& ctx, const VoidRegion& region, Accept
 bool eject_edge(OperatorContext& ctx, int32_t u, int32_t v, AcceptMode mode, RandomStream& rng) {
   const CornerMesh& mesh = ctx.mesh;
   if (mesh.is_boundary_vertex(u) || mesh.is_boundary_vertex(v)) return false;
-  std::vector<int32_t> faces, star_v;
-  vertex_star(mesh, u, faces);
-  vertex_star(mesh, v, star_v);
-  for (int32_t t : star_v)
-    if (std::find(faces.begin(), faces.end(), t) == faces.end()) faces.push_back(t);
+  std::vector<int32_t> faces;
+  edge_star(mesh, u, v, faces);
   VoidRegion region;
   if (!build_closed_void(mesh, faces, region) || region.interior.size() != 2) return false;
   return resample_closed_void(ctx, region, mode, rng);

@@ -17,6 +17,14 @@ void vertex_star(const CornerMesh& mesh, int32_t v, std::vector<int32_t>& faces)
   for (int32_t c : corners) faces.push_back(CornerMesh::face_of(c));
 }
 
+void edge_star(const CornerMesh& mesh, int32_t u, int32_t v, std::vector<int32_t>& faces) {
+  std::vector<int32_t> star_v;
+  vertex_star(mesh, u, faces);
+  vertex_star(mesh, v, star_v);
+  for (int32_t t : star_v)
+    if (std::find(faces.begin(), faces.end(), t) == faces.end()) faces.push_back(t);
+}
+
 bool build_closed_void(const CornerMesh& mesh, const std::vector<int32_t>& faces, VoidRegion& out) {
   out.faces = faces;
   out.interior.clear();

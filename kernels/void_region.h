@@ -31,6 +31,9 @@ struct VoidRegion {
 // The triangles around v (its star).
 void vertex_star(const CornerMesh& mesh, int32_t v, std::vector<int32_t>& faces);
 
+// The ejection void of edge (u, v): both stars, each triangle once.
+void edge_star(const CornerMesh& mesh, int32_t u, int32_t v, std::vector<int32_t>& faces);
+
 // Builds a closed void from a set of triangles; false when the set is not a
 // disk with a simple boundary cycle, or when re-filling would leave a vertex
 // with fewer than three triangles.
