@@ -193,7 +193,8 @@ std::string render_svg(const std::vector<SvgPanel>& panels, const SvgOptions& op
     }
     std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return depth[i] < depth[j]; });
 
-    svg += "<g stroke-linejoin=\"round\">\n";
+    svg += "<g stroke-linejoin=\"round\" stroke-width=\"" + fmt("%.2f", options.edges ? options.edge_width : 0.5) +
+           "\">\n";
     for (std::size_t t : order) {
       const P3 a = p[static_cast<std::size_t>(panel.F[3 * t])], b = p[static_cast<std::size_t>(panel.F[3 * t + 1])],
                c = p[static_cast<std::size_t>(panel.F[3 * t + 2])];
@@ -207,11 +208,10 @@ std::string render_svg(const std::vector<SvgPanel>& panels, const SvgOptions& op
       const std::string stroke = options.edges ? hex(base[0] * shade * back * 0.45, base[1] * shade * back * 0.45,
                                                      base[2] * shade * back * 0.45)
                                                : fill;  // same colour: hides the seams between polygons
-      const double stroke_w = options.edges ? options.edge_width : 0.5;
-      auto X = [&](const P3& q) { return fmt("%.2f", ox + (q.x - cx) * scale); };
-      auto Y = [&](const P3& q) { return fmt("%.2f", oy - (q.y - cy) * scale); };
+      auto X = [&](const P3& q) { return fmt("%.1f", ox + (q.x - cx) * scale); };
+      auto Y = [&](const P3& q) { return fmt("%.1f", oy - (q.y - cy) * scale); };
       svg += "<polygon points=\"" + X(a) + "," + Y(a) + " " + X(b) + "," + Y(b) + " " + X(c) + "," + Y(c) +
-             "\" fill=\"" + fill + "\" stroke=\"" + stroke + "\" stroke-width=\"" + fmt("%.2f", stroke_w) + "\"/>\n";
+             "\" fill=\"" + fill + "\" stroke=\"" + stroke + "\"/>\n";
     }
     svg += "</g>\n";
 
@@ -225,7 +225,7 @@ std::string render_svg(const std::vector<SvgPanel>& panels, const SvgOptions& op
     if (options.summary) {
       std::string line = std::to_string(nf) + " triangles, " + std::to_string(obtuse) + " obtuse (> " +
                          fmt("%g", options.max_angle) + "\xC2\xB0)";
-      if (nf > 0) line += ", angles " + fmt("%.2f", min_angle) + "\xE2\x80\x93" + fmt("%.2f", max_angle) + "\xC2\xB0";
+      if (nf > 0) line += ", angles " + fmt("%.3f", min_angle) + "\xE2\x80\x93" + fmt("%.3f", max_angle) + "\xC2\xB0";
       svg += "<text x=\"" + fmt("%.1f", ox) + "\" y=\"" + fmt("%.1f", text_y) +
              "\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"12\" fill=\"" +
              (obtuse > 0 ? "#b02418" : "#333333") + "\">" + escape(line) + "</text>\n";
