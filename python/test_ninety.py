@@ -119,6 +119,21 @@ def test_files_and_svg():
     raises(lambda: ninety.render_svg([(V, F)], up="w"), ninety.Error, "up")
 
 
+def test_docs_examples():
+    """Every ```python block of docs/api.md runs (from the source root)."""
+    with open(os.path.join(ROOT, "docs", "api.md"), encoding="utf-8") as f:
+        text = f.read()
+    blocks = [b.split("```", 1)[0] for b in text.split("```python\n")[1:]]
+    assert blocks, "no python example in docs/api.md"
+    cwd = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        for block in blocks:
+            exec(compile(block, "docs/api.md", "exec"), {})
+    finally:
+        os.chdir(cwd)
+
+
 if __name__ == "__main__":
     for name, fn in sorted(globals().items()):
         if name.startswith("test_") and callable(fn):

@@ -5,6 +5,7 @@
 #include "ninety/ninety.h"
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <new>
 #include <string>
@@ -81,10 +82,16 @@ void from_flat(const FlatMesh& mesh, std::vector<double>& V, std::vector<std::in
   F = mesh.faces;
 }
 
+std::string number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
 void check_range(const char* name, double value, double lo, double hi) {
   if (!(value >= lo && value <= hi))  // also refuses NaN
-    throw Error(std::string("option ") + name + ": " + std::to_string(value) + " is out of range [" +
-                std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    throw Error(std::string("option ") + name + ": " + number(value) + " is out of range [" + number(lo) + ", " +
+                number(hi) + "]");
 }
 
 RemeshOptions engine_options(const Options& o) {
