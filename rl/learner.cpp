@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "rl/actor_critic.h"
+#include "rl/baseline_learner.h"
 #include "rl/td_lambda_learner.h"
 
 namespace ninety::rl {
@@ -19,6 +20,8 @@ std::unique_ptr<Learner> make_learner(const std::string& algorithm, int features
                                       const LearnerOptions& options, uint64_t seed) {
   using T = TdLambdaLearner::Target;
   if (algorithm == "actor-critic") return std::make_unique<ActorCritic>(features, actions, batch, options, seed);
+  if (algorithm == "fixed" || algorithm == "random")
+    return std::make_unique<BaselineLearner>(algorithm == "random", features, actions, seed);
   const std::string prefix = algorithm.substr(0, algorithm.find('-'));
   const std::string policy = algorithm.find('-') == std::string::npos ? "" : algorithm.substr(algorithm.find('-') + 1);
   if (prefix != "sarsa" && prefix != "q") throw std::invalid_argument("unknown algorithm '" + algorithm + "'");

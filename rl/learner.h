@@ -44,7 +44,8 @@ class Learner {
 
 // The seven configurations, by name.
 const std::vector<std::string>& algorithm_names();
-// Throws std::invalid_argument for an unknown name.
+// Also accepts "fixed" and "random": the non-learning baselines, for
+// reference curves. Throws std::invalid_argument for an unknown name.
 std::unique_ptr<Learner> make_learner(const std::string& algorithm, int features, int actions, int batch,
                                       const LearnerOptions& options, uint64_t seed);
 

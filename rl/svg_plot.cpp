@@ -27,7 +27,7 @@ std::string number(double v) {
 
 std::string line_chart_svg(const std::vector<Series>& series, const std::string& title, const std::string& x_label,
                            const std::string& y_label) {
-  const double width = 900, height = 520, left = 70, right = 220, top = 40, bottom = 60;
+  const double width = 900, height = 520, left = 90, right = 220, top = 40, bottom = 60;
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (const Series& s : series)
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
@@ -65,7 +65,7 @@ std::string line_chart_svg(const std::vector<Series>& series, const std::string&
          number(ph) + "\" fill=\"none\" stroke=\"black\"/>\n";
   svg += "<text x=\"" + number(left + pw / 2) + "\" y=\"" + number(height - 15) + "\" text-anchor=\"middle\">" +
          escape(x_label) + "</text>\n";
-  svg += "<text transform=\"translate(18," + number(top + ph / 2) + ") rotate(-90)\" text-anchor=\"middle\">" +
+  svg += "<text transform=\"translate(16," + number(top + ph / 2) + ") rotate(-90)\" text-anchor=\"middle\">" +
          escape(y_label) + "</text>\n";
   for (std::size_t k = 0; k < series.size(); ++k) {
     const Series& s = series[k];

@@ -3,6 +3,7 @@
 // the exploration schedules and the actor-critic score function end to end.
 #include <catch2/catch.hpp>
 
+#include "rl/features.h"
 #include "rl/learner.h"
 
 using namespace ninety::rl;
@@ -56,5 +57,22 @@ TEST_CASE("rl: learners never choose a masked operator") {
       const auto a = learner->act(Matrix::Random(features, batch), allowed, t / 200.0);
       for (int i = 0; i < batch; ++i) CHECK(allowed(a[static_cast<std::size_t>(i)], i) == 1.0);
     }
+  }
+}
+
+TEST_CASE("rl: the fixed baseline replays the engine's fixed order from the features") {
+  auto fixed = make_learner("fixed", StateFeatures::kSize, ninety::kOperatorCount, 1, LearnerOptions{}, 1);
+  StateFeatures f;
+  f.reset();
+  ninety::ScheduleState s;
+  s.obtuse = s.obtuse_initial = 10;
+  s.vertices = 100;
+  for (int pass = 0; pass < 12; ++pass) {
+    s.operator_pass = pass;
+    const Matrix x = f.observe(s);
+    const int a = fixed->act(x, Matrix(), 0.0)[0];
+    CHECK(a == pass % ninety::kOperatorCount);
+    f.chose(static_cast<ninety::Operator>(a));
+    s.counters[static_cast<std::size_t>(a)].attempts += 1;
   }
 }

@@ -17,7 +17,7 @@ namespace ninety::cli {
 int eval_command(int argc, char** argv) {
   Arguments args(argc, argv, 2,
                  {"schedules", "meshes", "seeds", "json", "budget-per-vertex", "min-budget", "max-budget",
-                  "time-limit"},
+                  "time-limit", "threads"},
                  {});
   if (!args.positional().empty()) throw InputError("eval takes no positional argument: use --meshes DIR|FILES");
   const std::string mesh_spec = args.text("meshes", "");
@@ -38,6 +38,8 @@ int eval_command(int argc, char** argv) {
   limits.max_budget = static_cast<int>(args.integer("max-budget", limits.max_budget, 1, 1000000));
   limits.remesh.time_limit = args.number("time-limit", 60.0, 0.0, 1e9);
   limits.remesh.quiet = true;
+  // One engine thread by default, so the seconds compare schedules, not load.
+  limits.remesh.threads = static_cast<int>(args.integer("threads", 1, 0, 4096));
   const std::string json_path = args.text("json", "");
 
   const auto meshes = rl::load_meshes(rl::mesh_files(mesh_spec));

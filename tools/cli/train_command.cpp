@@ -33,12 +33,13 @@ std::vector<std::string> split_algorithms(const std::string& text) {
     const std::string name = text.substr(begin, end - begin);
     begin = end + 1;
     if (name.empty()) continue;
-    bool known = false;
+    bool known = name == "fixed" || name == "random";  // reference curves, no policy
     for (const auto& a : rl::algorithm_names()) known = known || a == name;
     if (!known) {
       std::string list;
       for (const auto& a : rl::algorithm_names()) list += (list.empty() ? "" : ", ") + a;
-      throw InputError("option --algo: unknown algorithm '" + name + "' (" + list + ", or all)");
+      throw InputError("option --algo: unknown algorithm '" + name + "' (" + list +
+                       ", or all; fixed and random give reference curves)");
     }
     out.push_back(name);
   }
@@ -59,7 +60,7 @@ int train_command(int argc, char** argv) {
   Arguments args(argc, argv, 2,
                  {"algo", "meshes", "steps", "runs", "seed", "output", "curves", "plot", "batch", "lr", "lambda",
                   "gamma", "epsilon", "temperature", "budget-per-vertex", "min-budget", "max-budget", "bin",
-                  "time-limit"},
+                  "time-limit", "threads"},
                  {"quiet"});
   if (!args.positional().empty()) throw InputError("train takes no positional argument: use --meshes DIR|FILES");
   const std::string output = args.text("output", "");
@@ -83,6 +84,9 @@ int train_command(int argc, char** argv) {
   opt.env.max_budget = static_cast<int>(args.integer("max-budget", opt.env.max_budget, 1, 1000000));
   opt.env.remesh.time_limit = args.number("time-limit", 60.0, 0.0, 1e9);
   opt.env.remesh.quiet = true;
+  // One engine thread per process by default: training is many small passes,
+  // and the machine is shared.
+  opt.env.remesh.threads = static_cast<int>(args.integer("threads", 1, 0, 4096));
   const int64_t bin = args.integer("bin", 0, 0, 100000000);
   const std::filesystem::path stem = std::filesystem::path(output).replace_extension();
   const std::string curves_path = args.text("curves", stem.string() + "-curves.csv");
@@ -96,8 +100,9 @@ int train_command(int argc, char** argv) {
     results.push_back(rl::train(opt, meshes, [&](const std::string& line) {
       if (!quiet) std::fprintf(stderr, "%s\n", line.c_str());
     }));
-    const std::string path = policy_path(output, algorithm, algorithms.size() > 1);
-    rl::save_policy(path, results.back().policy);
+    const bool baseline = algorithm == "fixed" || algorithm == "random";
+    const std::string path = baseline ? "(no policy: a baseline)" : policy_path(output, algorithm, algorithms.size() > 1);
+    if (!baseline) rl::save_policy(path, results.back().policy);
     const auto& r = results.back();
     std::printf("%s: %d run(s) of %lld steps in %.1f s, %lld episodes, %lld solved; best run %d -> %s\n",
                 algorithm.c_str(), opt.runs, static_cast<long long>(opt.steps), r.seconds,
@@ -114,8 +119,10 @@ int train_command(int argc, char** argv) {
   csv += "\n";
   std::vector<rl::Series> series(algorithms.size());
   for (std::size_t k = 0; k < algorithms.size(); ++k) series[k].label = algorithms[k];
-  for (std::size_t b = 0; b * width < iterations; ++b) {
-    const std::size_t lo = b * width, hi = std::min(iterations, lo + width);
+  // A short last bin would be noisier than the rest: it joins the one before.
+  const std::size_t bins = std::max<std::size_t>(1, iterations / width);
+  for (std::size_t b = 0; b < bins; ++b) {
+    const std::size_t lo = b * width, hi = b + 1 == bins ? iterations : lo + width;
     const double step = static_cast<double>(hi) * opt.batch;
     csv += std::to_string(static_cast<long long>(step));
     for (std::size_t k = 0; k < results.size(); ++k) {
