@@ -80,6 +80,7 @@ py::dict report_dict(const ninety::Report& r) {
   d["operator_passes"] = r.operator_passes;
   d["seconds"] = r.seconds;
   d["stop_reason"] = r.stop_reason;
+  d["interrupted"] = r.stop_reason == "interrupted";
   d["max_angle_bound"] = r.max_angle_bound;
   d["min_angle_bound"] = r.min_angle_bound;
   d["darts"] = r.darts;

@@ -43,7 +43,7 @@ def test_remesh_femur():
 
     passes = []
     V2, F2, report = ninety.remesh(V, F, max_angle=90, threads=1, progress=passes.append)
-    assert report["stop_reason"] == "non-obtuse"
+    assert report["stop_reason"] == "non-obtuse" and report["interrupted"] is False
     assert report["obtuse_in"] == 1035 and report["obtuse_out"] == 0
     assert report["faces_out"] == len(F2) and report["vertices_out"] == len(V2)
     assert set(report["operators"]) == {"relocation", "ejection", "injection", "attractor_ejection",

@@ -161,6 +161,8 @@ TEST_CASE("api: Eigen overloads take libigl-style matrices of any storage order"
 
   CHECK(ninety::stats(V, F).obtuse == 1035);
   CHECK_NOTHROW(ninety::validate(V, F));
+  const Eigen::Matrix<unsigned, Eigen::Dynamic, 3> UF = F.cast<unsigned>();
+  CHECK(ninety::stats(V, UF).obtuse == 1035);
 
   std::vector<double> flat_V;
   std::vector<std::int32_t> flat_F;

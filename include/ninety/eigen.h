@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -32,11 +33,16 @@ template <typename DerivedF>
 std::vector<std::int32_t> flatten_faces(const Eigen::MatrixBase<DerivedF>& F) {
   if (F.rows() > 0 && F.cols() != 3)
     throw Error("F must have 3 columns (triangles), it has " + std::to_string(F.cols()));
+  using Scalar = typename DerivedF::Scalar;
+  static_assert(std::is_integral<Scalar>::value, "ninety: F must hold integer vertex indices");
   std::vector<std::int32_t> out(static_cast<std::size_t>(F.rows()) * 3);
   for (Eigen::Index i = 0; i < F.rows(); ++i)
     for (Eigen::Index j = 0; j < 3; ++j) {
-      const auto value = F(i, j);
-      if (value < 0 || static_cast<long long>(value) > std::numeric_limits<std::int32_t>::max())
+      const Scalar value = F(i, j);
+      bool negative = false;
+      if constexpr (std::is_signed<Scalar>::value) negative = value < 0;
+      if (negative || static_cast<unsigned long long>(value) >
+                          static_cast<unsigned long long>(std::numeric_limits<std::int32_t>::max()))
         throw Error("F(" + std::to_string(i) + ", " + std::to_string(j) + ") = " +
                     std::to_string(static_cast<long long>(value)) + " is not a valid 0-based vertex index");
       out[static_cast<std::size_t>(3 * i + j)] = static_cast<std::int32_t>(value);
