@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make libembree-dev libtbb-dev libeigen3-dev nlohmann-json3-dev catch2
-          libxtensor-dev libxsimd-dev)
+          libxtensor-dev libxsimd-dev pybind11-dev python3-dev python3-numpy)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p")

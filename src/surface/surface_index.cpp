@@ -134,22 +134,27 @@ SurfaceIndex::SurfaceIndex(const FlatMesh& input) : input_(input), embree_(new E
   rtcCommitScene(embree_->triangles);
   throw_on_error(dev, "building the triangle BVH");
 
-  // Boundary edges: directed edges whose reverse does not occur.
-  std::vector<uint64_t> directed(3 * nf);
+  // Boundary edges: undirected edges used once. One sort of the edge keys
+  // (the low bit remembers the direction), then runs of length one.
+  std::vector<uint64_t> edges(3 * nf);
   for (std::size_t t = 0; t < nf; ++t)
     for (int k = 0; k < 3; ++k) {
-      uint64_t a = static_cast<uint32_t>(input_.faces[3 * t + k]);
-      uint64_t b = static_cast<uint32_t>(input_.faces[3 * t + (k + 1) % 3]);
-      directed[3 * t + k] = a << 32 | b;
+      const uint64_t a = static_cast<uint32_t>(input_.faces[3 * t + k]);
+      const uint64_t b = static_cast<uint32_t>(input_.faces[3 * t + (k + 1) % 3]);
+      edges[3 * t + k] = (std::min(a, b) << 33) | (std::max(a, b) << 1) | (a > b ? 1u : 0u);
     }
-  std::vector<uint64_t> sorted = directed;
-  std::sort(sorted.begin(), sorted.end());
-  for (uint64_t e : directed) {
-    uint64_t reverse = (e << 32) | (e >> 32);
-    if (!std::binary_search(sorted.begin(), sorted.end(), reverse)) {
-      boundary_segments_.push_back(static_cast<int32_t>(e >> 32));
-      boundary_segments_.push_back(static_cast<int32_t>(e & 0xffffffffu));
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i + 1;
+    while (j < edges.size() && (edges[j] >> 1) == (edges[i] >> 1)) ++j;
+    if (j == i + 1) {
+      const auto first = static_cast<int32_t>(edges[i] >> 33);
+      const auto second = static_cast<int32_t>((edges[i] >> 1) & 0xffffffffu);
+      const bool reversed = edges[i] & 1u;
+      boundary_segments_.push_back(reversed ? second : first);
+      boundary_segments_.push_back(reversed ? first : second);
     }
+    i = j;
   }
   const std::size_t ns = boundary_segments_.size() / 2;
   if (ns > 0) {
