@@ -81,3 +81,18 @@ TEST_CASE("cli: --check verifies the contract after every pass", "[cli]") {
   CHECK(run(std::string(NINETY_CLI_PATH) + " check " + test::bundled("dr_femur.obj") + " " + out + " > /dev/null") == 0);
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("cli: an input too big for the memory allowed gets a clear error, not a crash", "[cli]") {
+  const auto dir = test::fresh_temp_dir("oom");
+  const std::string in = (dir / "big.ply").string(), out = (dir / "out.ply").string(), err = (dir / "err.txt").string();
+  REQUIRE(run(std::string(NINETY_CLI_PATH) + " gen sphere --size 1000000 -o " + in + " > /dev/null") == 0);
+  // 400 MB of address space: enough to start, too little for a 1M-triangle run.
+  const int code = run("sh -c 'ulimit -v 400000; exec " + std::string(NINETY_CLI_PATH) + " remesh " + in + " -o " + out +
+                       " --quiet' 2> " + err);
+  CHECK(code == 2);
+  std::ifstream e(err);
+  const std::string message((std::istreambuf_iterator<char>(e)), std::istreambuf_iterator<char>());
+  CHECK(message.find("out of memory") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(out));
+  std::filesystem::remove_all(dir);
+}
