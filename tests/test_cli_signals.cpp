@@ -82,7 +82,7 @@ TEST_CASE("cli: --check verifies the contract after every pass", "[cli]") {
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("cli: an input too big for the memory allowed gets a clear error, not a crash", "[cli]") {
+TEST_CASE("cli: an input too big for the memory allowed gets a clear error and no crash", "[cli]") {
   const auto dir = test::fresh_temp_dir("oom");
   const std::string in = (dir / "big.ply").string(), out = (dir / "out.ply").string(), err = (dir / "err.txt").string();
   REQUIRE(run(std::string(NINETY_CLI_PATH) + " gen sphere --size 1000000 -o " + in + " > /dev/null") == 0);

@@ -230,6 +230,9 @@ PassResult Remesher::run_pass_here(Operator op) {
           const int32_t t = chunk[members[j]];
           Outcome& o = outcomes[j];
           if (!mesh_.face_alive(t) || smallest_cosine(mesh_, t) >= cos_bad) continue;
+          // A time limit is honoured inside a class too (a huge mesh's class
+          // can take long); the patches skipped are simply not attempted.
+          if (out_of_time()) continue;
           SlotAllocator slots(mesh_, {face_slots[2 * j], face_slots[2 * j + 1]}, {vertex_slots[j]});
           OperatorContext ctx{mesh_, *surface_, boundary_, bounds, sampler, AcceptMode::Strict, wide, 0, &slots};
           RandomStream rng(options_.seed, pass_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op));
