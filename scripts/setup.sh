@@ -19,7 +19,11 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+# The Python module and its test want Debian's python3 (it has numpy), not
+# whatever python3 comes first on PATH.
+python_flag=()
+if /usr/bin/python3 -c "import numpy" >/dev/null 2>&1; then python_flag=(-DPython_EXECUTABLE=/usr/bin/python3); fi
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${python_flag[@]}"
 cmake --build build -j"$(nproc)"
 
 mkdir -p out
