@@ -64,18 +64,7 @@ FlatMesh read_obj_buffer(const char* data, std::size_t size, const std::string& 
 
     if (keyword == "v") {
       double c[3];
-      for (int k = 0; k < 3; ++k) {
-        const auto status = in.parse_double(c[k]);
-        if (status == TextCursor::Parse::missing)
-          throw_at_line(path, in.line,
-                        "vertex needs 3 coordinates (x y z), found " + std::to_string(k));
-        if (status == TextCursor::Parse::malformed)
-          throw_at_line(path, in.line, "malformed number '" + in.peek_token() + "' in vertex");
-        if (status == TextCursor::Parse::out_of_range)
-          throw_at_line(path, in.line, coordinate_out_of_range(in.peek_token()) + " in vertex");
-        if (!std::isfinite(c[k]))
-          throw_at_line(path, in.line, "vertex coordinate is NaN or infinite");
-      }
+      parse_vertex_xyz(in, path, c);
       // A w or an r g b colour may follow; we have no use for them.
       mesh.add_vertex(c[0], c[1], c[2]);
 

@@ -146,18 +146,7 @@ FlatMesh read_off_buffer(const char* data, std::size_t size, const std::string& 
     }
     const char* line_start = in.p;
     double c[3];
-    for (int k = 0; k < 3; ++k) {
-      const auto status = in.parse_double(c[k]);
-      if (status == TextCursor::Parse::missing)
-        throw_at_line(path, in.line,
-                      "vertex needs 3 coordinates (x y z), found " + std::to_string(k));
-      if (status == TextCursor::Parse::malformed)
-        throw_at_line(path, in.line, "malformed number '" + in.peek_token() + "' in vertex");
-      if (status == TextCursor::Parse::out_of_range)
-        throw_at_line(path, in.line, coordinate_out_of_range(in.peek_token()) + " in vertex");
-      if (!std::isfinite(c[k]))
-        throw_at_line(path, in.line, "vertex coordinate is NaN or infinite");
-    }
+    parse_vertex_xyz(in, path, c);
     // Plain vertex lines hold three numbers; only a longer one can be a face.
     if (in.at_line_end() || !reads_as_face(line_start, in.end, vertex_count)) {
       face_like_from = -1;

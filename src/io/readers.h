@@ -6,12 +6,14 @@
 // std::from_chars is what makes million-triangle files fast) and a path that is
 // only used to name the file in InputError messages.
 #pragma once
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <istream>
 #include <string>
 #include <vector>
 
+#include "io/text_cursor.h"
 #include "mesh/flat_mesh.h"
 #include "mesh/input_error.h"
 
@@ -66,6 +68,21 @@ inline void record_face_lines(std::vector<int32_t>* face_lines, std::size_t num_
 // double, naming the token as the file spells it.
 inline std::string coordinate_out_of_range(const std::string& token) {
   return "coordinate out of range of a double (infinite): '" + token + "'";
+}
+
+// Reads the x y z of a text vertex line (OBJ, OFF) at the cursor, throwing
+// the located error for a missing, malformed, out-of-range or non-finite one.
+inline void parse_vertex_xyz(TextCursor& in, const std::string& path, double c[3]) {
+  for (int k = 0; k < 3; ++k) {
+    const auto status = in.parse_double(c[k]);
+    if (status == TextCursor::Parse::missing)
+      throw_at_line(path, in.line, "vertex needs 3 coordinates (x y z), found " + std::to_string(k));
+    if (status == TextCursor::Parse::malformed)
+      throw_at_line(path, in.line, "malformed number '" + in.peek_token() + "' in vertex");
+    if (status == TextCursor::Parse::out_of_range)
+      throw_at_line(path, in.line, coordinate_out_of_range(in.peek_token()) + " in vertex");
+    if (!std::isfinite(c[k])) throw_at_line(path, in.line, "vertex coordinate is NaN or infinite");
+  }
 }
 
 // Position of the first corner that repeats an earlier corner of the same

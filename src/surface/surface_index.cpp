@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -72,8 +73,10 @@ void segment_bounds(const RTCBoundsFunctionArguments* args) {
 }
 
 void throw_on_error(RTCDevice device, const char* what) {
-  if (rtcGetDeviceError(device) != RTC_ERROR_NONE)
-    throw std::runtime_error(std::string("Embree failed: ") + what);
+  const RTCError error = rtcGetDeviceError(device);
+  // Running out of memory is the input's size, not a bug: report it as such.
+  if (error == RTC_ERROR_OUT_OF_MEMORY) throw std::bad_alloc();
+  if (error != RTC_ERROR_NONE) throw std::runtime_error(std::string("Embree failed: ") + what);
 }
 
 RTCPointQuery make_query(Vec3 c, float radius) {
