@@ -4,6 +4,7 @@
 #include <cstring>
 #include <exception>
 #include <string>
+#include <system_error>
 
 #include "commands.h"
 #include "mesh/input_error.h"
@@ -51,6 +52,15 @@ int main(int argc, char** argv) {
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "ninety %s: error: out of memory (the mesh is too big for this machine)\n", command.c_str());
     return 2;
+  } catch (const std::system_error& e) {
+    // No memory left for a thread or its stack is the same condition.
+    if (e.code() == std::errc::not_enough_memory || e.code() == std::errc::resource_unavailable_try_again) {
+      std::fprintf(stderr, "ninety %s: error: out of memory (the mesh is too big for this machine): %s\n",
+                   command.c_str(), e.what());
+      return 2;
+    }
+    std::fprintf(stderr, "ninety %s: internal error: %s\n", command.c_str(), e.what());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ninety %s: internal error: %s\n", command.c_str(), e.what());
     return 1;
