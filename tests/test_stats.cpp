@@ -5,22 +5,12 @@
 
 #include "quality/angles.h"
 #include "quality/mesh_stats.h"
+#include "test_support.h"
 
 using namespace ninety;
+using test::unit_cube;
 
 namespace {
-
-FlatMesh unit_cube() {
-  FlatMesh m;
-  for (int v = 0; v < 8; ++v) m.add_vertex(v & 1, (v >> 1) & 1, (v >> 2) & 1);
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    m.add_face(q[0], q[1], q[2]);
-    m.add_face(q[0], q[2], q[3]);
-  }
-  return m;
-}
 
 // A grid of n x m quads (two triangles each) on a torus: closed, genus 1.
 FlatMesh torus(int n, int m) {

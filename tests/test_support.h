@@ -34,6 +34,19 @@ inline FlatMesh triangle_lattice(int rows, int cols) {
   return m;
 }
 
+// The unit cube, outward counter-clockwise faces; vertex = x + 2y + 4z.
+inline FlatMesh unit_cube() {
+  FlatMesh m;
+  for (int v = 0; v < 8; ++v) m.add_vertex(v & 1, (v >> 1) & 1, (v >> 2) & 1);
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    m.add_face(q[0], q[1], q[2]);
+    m.add_face(q[0], q[2], q[3]);
+  }
+  return m;
+}
+
 // The project's bundled meshes (always there) and the shared data set (only
 // beside a developer's checkout; tests that need it skip without it).
 inline std::string bundled(const std::string& name) { return std::string(NINETY_SOURCE_DIR) + "/data/" + name; }

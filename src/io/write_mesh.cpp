@@ -76,18 +76,24 @@ char* put_int(char* p, long long value) { return std::to_chars(p, p + 24, value)
 // Room for "v " + 3 doubles (at most 24 chars each) + separators.
 constexpr std::size_t kLineRoom = 96;
 
+// "x y z\n" of vertex v, each with round-trip digits.
+char* put_xyz(char* p, const FlatMesh& mesh, std::size_t v) {
+  p = put_double(p, mesh.x[v]);
+  *p++ = ' ';
+  p = put_double(p, mesh.y[v]);
+  *p++ = ' ';
+  p = put_double(p, mesh.z[v]);
+  *p++ = '\n';
+  return p;
+}
+
 void write_obj(BufferedFile& out, const FlatMesh& mesh) {
   out.append("# written by ninety: " + std::to_string(mesh.num_vertices()) + " vertices, " +
              std::to_string(mesh.num_faces()) + " faces\n");
   for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
     char* p = out.reserve(kLineRoom);
     *p++ = 'v', *p++ = ' ';
-    p = put_double(p, mesh.x[v]);
-    *p++ = ' ';
-    p = put_double(p, mesh.y[v]);
-    *p++ = ' ';
-    p = put_double(p, mesh.z[v]);
-    *p++ = '\n';
+    p = put_xyz(p, mesh, v);
     out.commit(p);
   }
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
@@ -107,12 +113,7 @@ void write_off(BufferedFile& out, const FlatMesh& mesh) {
              std::to_string(mesh.num_faces()) + " 0\n");
   for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
     char* p = out.reserve(kLineRoom);
-    p = put_double(p, mesh.x[v]);
-    *p++ = ' ';
-    p = put_double(p, mesh.y[v]);
-    *p++ = ' ';
-    p = put_double(p, mesh.z[v]);
-    *p++ = '\n';
+    p = put_xyz(p, mesh, v);
     out.commit(p);
   }
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
