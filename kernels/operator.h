@@ -77,6 +77,15 @@ std::vector<std::vector<int32_t>> injection_face_sets(const CornerMesh& mesh, in
 // Random non-worsening relocations of the vertices within `rings` edges of
 // bad triangle t; returns how many moved. For triangles that resist.
 int shake_neighbourhood(OperatorContext& ctx, int32_t t, int rings, RandomStream& rng);
+// For a bad triangle t that resists: give one of its interior vertices a
+// further neighbour by flipping an edge of its link, then relocate it
+// (strictly); the flip is undone when the relocation fails. See edge_flip.cpp.
+bool flip_then_relocate(OperatorContext& ctx, int32_t t, RandomStream& rng);
+// For a bad triangle t that resists: relocate one of its interior vertices
+// after first moving one of its neighbours a little (non-worsening), up to
+// `tries_per_neighbour` times per neighbour; kept only when the two stars'
+// bad triangles strictly drop. See assisted_relocation.cpp.
+bool assisted_relocation(OperatorContext& ctx, int32_t t, int tries_per_neighbour, RandomStream& rng);
 // The triangle's corner with the largest angle.
 int32_t largest_angle_corner(const CornerMesh& mesh, int32_t t);
 

@@ -33,7 +33,7 @@ void RemeshEnv::start_episode() {
   remesher_ = std::make_unique<Remesher>((*meshes_)[mesh_index_].mesh, opt);
   budget_ = step_budget(options_, remesher_->state().vertices);
   steps_ = 0;
-  obtuse_at_round_start_ = remesher_->state().obtuse;
+  remesher_->state().obtuse_at_round_start = remesher_->state().obtuse;
   features_.reset();
   observation_ = features_.observe(remesher_->state());
 }
@@ -44,11 +44,7 @@ StepOutcome RemeshEnv::step(Operator op) {
   const PassResult pass = remesher_->run_pass(op);
   state.obtuse = pass.obtuse_after;
   state.vertices = remesher_->mesh().live_vertices();
-  ++state.operator_pass;
-  if (state.operator_pass % kOperatorCount == 0) {
-    state.effort = state.obtuse < obtuse_at_round_start_ ? std::max(0, state.effort - 1) : state.effort + 1;
-    obtuse_at_round_start_ = state.obtuse;
-  }
+  state.end_pass();
   ++steps_;
 
   StepOutcome out;

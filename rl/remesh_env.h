@@ -61,7 +61,6 @@ class RemeshEnv {
   std::size_t mesh_index_ = 0;
   std::unique_ptr<Remesher> remesher_;
   int budget_ = 0, steps_ = 0;
-  int64_t obtuse_at_round_start_ = 0;
   StateFeatures features_;
   Vector observation_;
 };

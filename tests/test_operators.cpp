@@ -58,6 +58,27 @@ FlatMesh four_valent_centre() {
   return m;
 }
 
+// A 5 x 5 grid whose centre vertex (12) has four right-angled neighbours
+// and whose link vertices all lie inside the grid.
+FlatMesh four_valent_centre_inside() {
+  FlatMesh m;
+  for (int j = 0; j < 5; ++j)
+    for (int i = 0; i < 5; ++i) m.add_vertex(i, j, 0);
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const int32_t a = 5 * j + i, b = a + 1, c = a + 5, d = a + 6;
+      // The four cells at the centre take the diagonal that avoids it.
+      if ((i == 1 && j == 1) || (i == 2 && j == 2)) {
+        m.add_face(a, b, c);
+        m.add_face(b, d, c);
+      } else {
+        m.add_face(a, b, d);
+        m.add_face(a, d, c);
+      }
+    }
+  return m;
+}
+
 }  // namespace
 
 TEST_CASE("operators: relocation moves a displaced vertex back to good triangles", "[operators]") {
@@ -182,6 +203,58 @@ TEST_CASE("operators: attractor ejection and repeller injection leave a failed a
       if (!apply_operator(op, ctx, t, rng)) CHECK(before.same_as(b.mesh));
       CHECK(check_corner_mesh(b.mesh).empty());
     }
+  }
+}
+
+TEST_CASE("operators: flip-then-relocate gives a 4-valent vertex a fifth neighbour", "[operators]") {
+  // The right-angled 4-valent centre, pushed off the middle: its triangles
+  // turn obtuse and no relocation alone can fix them (four apex angles that
+  // sum to 360 degrees). One flip of an edge of its link makes it 5-valent.
+  FlatMesh f = four_valent_centre_inside();
+  const int32_t centre = 12;
+  f.x[centre] = 2.12;
+  f.y[centre] = 2.05;
+  Bench b(f);
+  const int64_t before = bad_count(b.mesh, 0.0);
+  REQUIRE(before > 0);
+  int32_t bad = -1;  // (a right angle is not obtuse)
+  for (int32_t t = 0; t < b.mesh.face_slots() && bad < 0; ++t)
+    if (is_bad_triangle(position(b.mesh, b.mesh.V[3 * t]), position(b.mesh, b.mesh.V[3 * t + 1]),
+                        position(b.mesh, b.mesh.V[3 * t + 2]), 0.0))
+      bad = t;
+  auto ctx = b.context();
+  {
+    test::Snapshot untouched(b.mesh);
+    RandomStream rng(1, 0);
+    CHECK_FALSE(relocate_vertex(ctx, centre, AcceptMode::Strict, rng));
+    CHECK(untouched.same_as(b.mesh));
+  }
+  RandomStream rng(1, 1);
+  REQUIRE(flip_then_relocate(ctx, bad, rng));
+  CHECK(check_corner_mesh(b.mesh).empty());
+  CHECK(bad_count(b.mesh, 0.0) == 0);
+  CHECK(b.mesh.valence(centre) == 5);
+  CHECK(b.mesh.z[centre] == 0.0);
+  CHECK(b.mesh.live_faces() == 32);
+}
+
+TEST_CASE("operators: a failed flip-then-relocate or assisted relocation leaves the mesh bit-identical",
+          "[operators]") {
+  // With a 59 degree floor every new triangle would have to be nearly
+  // equilateral, which the ring's edges of length 1 and sqrt 2 forbid: every
+  // flip and every neighbour's move tried must be undone.
+  FlatMesh f = four_valent_centre_inside();
+  f.x[12] = 2.12;
+  f.y[12] = 2.05;
+  Bench b(f, 59.0);
+  auto ctx = b.context();
+  for (int32_t t = 0; t < b.mesh.face_slots(); ++t) {
+    test::Snapshot before(b.mesh);
+    RandomStream rng(3, static_cast<uint64_t>(t));
+    CHECK_FALSE(flip_then_relocate(ctx, t, rng));
+    CHECK(before.same_as(b.mesh));
+    CHECK_FALSE(assisted_relocation(ctx, t, 6, rng));
+    CHECK(before.same_as(b.mesh));
   }
 }
 

@@ -41,8 +41,21 @@ struct Stats {
   int64_t attempts = 0, commits = 0;
 };
 
-// Runs `rounds` rounds of the five operators over every bad triangle, with
-// every invariant checked after every application.
+// The moves checked: the five operators, then the engine's escapes for
+// triangles that resist them (flip-then-relocate, assisted relocation).
+constexpr int kMoves = kOperatorCount + 2;
+const char* move_name(int move) {
+  if (move < kOperatorCount) return operator_name(static_cast<Operator>(move));
+  return move == kOperatorCount ? "flip_then_relocate" : "assisted_relocation";
+}
+bool apply_move(int move, OperatorContext& ctx, int32_t t, RandomStream& rng) {
+  if (move < kOperatorCount) return apply_operator(static_cast<Operator>(move), ctx, t, rng);
+  if (move == kOperatorCount) return flip_then_relocate(ctx, t, rng);
+  return assisted_relocation(ctx, t, 4, rng);
+}
+
+// Runs `rounds` rounds of every move over every bad triangle, with every
+// invariant checked after every application.
 Stats run_checked(const FlatMesh& input, int rounds, int max_attempts_per_pass) {
   SurfaceIndex surface(input);
   CornerMesh mesh = CornerMesh::from_flat(input);
@@ -57,8 +70,7 @@ Stats run_checked(const FlatMesh& input, int rounds, int max_attempts_per_pass) 
   const double tolerance = 1e-12 * surface.bbox_diagonal();
   Stats stats;
   for (int round = 0; round < rounds; ++round) {
-    for (int o = 0; o < kOperatorCount; ++o) {
-      const Operator op = static_cast<Operator>(o);
+    for (int o = 0; o < kMoves; ++o) {
       OperatorContext ctx{mesh, surface, track, bounds, SamplerOptions{}, AcceptMode::Strict, round > 0, 0};
       std::vector<int32_t> bad;
       for (int32_t t = 0; t < mesh.face_slots(); ++t)
@@ -70,16 +82,16 @@ Stats run_checked(const FlatMesh& input, int rounds, int max_attempts_per_pass) 
         if (!mesh.face_alive(t)) continue;
         const Angles before = measure(mesh, cos_bad);
         const test::Snapshot snapshot(mesh);
-        RandomStream rng(11, static_cast<uint64_t>(round * 5 + o), static_cast<uint64_t>(t));
+        RandomStream rng(11, static_cast<uint64_t>(round * kMoves + o), static_cast<uint64_t>(t));
         ++stats.attempts;
-        const bool committed = apply_operator(op, ctx, t, rng);
+        const bool committed = apply_move(o, ctx, t, rng);
         if (!committed) {
-          INFO(operator_name(op) << " failed on triangle " << t);
+          INFO(move_name(o) << " failed on triangle " << t);
           REQUIRE(snapshot.same_as(mesh));
           continue;
         }
         ++stats.commits;
-        INFO(operator_name(op) << " committed on triangle " << t);
+        INFO(move_name(o) << " committed on triangle " << t);
         REQUIRE(check_corner_mesh(mesh) == "");
         const Angles after = measure(mesh, cos_bad);
         REQUIRE(after.bad <= before.bad);

@@ -19,8 +19,10 @@ struct RemeshOptions {
   int threads = 0;                // 0 = all cores
   bool quiet = false;             // no progress line on stderr
   SamplerOptions sampler;
+  int stuck_rounds_before_flipping = 1;  // rounds without progress before flip-then-relocate
   int stuck_rounds_before_relaxing = 2;  // rounds without progress before partial-improvement mode
-  int stuck_rounds_before_shaking = 4;   // then random non-worsening moves around survivors
+  int stuck_rounds_before_shaking = 4;   // then assisted relocations and random non-worsening moves around survivors
+  int assisted_tries = 6;  // moves tried per neighbour in an assisted relocation
   double vertex_budget = 0.04;  // ejections stop below (1 - b), injections above (1 + b) times the input's vertices
 };
 

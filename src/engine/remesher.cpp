@@ -126,6 +126,7 @@ PassResult Remesher::run_pass_here(Operator op) {
   sampler.darts <<= boost;
   sampler.levels += boost;
   sampler.successes += boost;
+  const bool flip = state_.effort >= options_.stuck_rounds_before_flipping;
   const bool relax = state_.effort >= options_.stuck_rounds_before_relaxing;
   const bool shake = state_.effort >= options_.stuck_rounds_before_shaking;
   // The longer a triangle resists, the wider the shaken neighbourhood.
@@ -157,7 +158,8 @@ PassResult Remesher::run_pass_here(Operator op) {
   // parallel. Candidates are colored in chunks (bounded memory); a candidate
   // whose patch an earlier class's topology edit touched waits for the next
   // coloring, as does one left without a color.
-  const int rings = patch_rings(op, wide, shake ? shake_rings : 0);
+  // A flip-then-relocate writes triangles out to ring 2 and reads ring 3.
+  const int rings = std::max(patch_rings(op, wide, shake ? shake_rings : 0), flip ? 3 : 0);
   constexpr std::size_t kChunk = 1 << 18;
   std::vector<int32_t> pending;
   pending.reserve(bad.size());
@@ -237,6 +239,8 @@ PassResult Remesher::run_pass_here(Operator op) {
           OperatorContext ctx{mesh_, *surface_, boundary_, bounds, sampler, AcceptMode::Strict, wide, 0, &slots};
           RandomStream rng(options_.seed, pass_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op));
           bool ok = apply_operator(op, ctx, t, rng);
+          if (!ok && flip && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad)
+            ok = flip_then_relocate(ctx, t, rng);
           if (!ok && relax && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) {
             ctx.mode = AcceptMode::Improving;
             ok = apply_operator(op, ctx, t, rng);
@@ -245,6 +249,9 @@ PassResult Remesher::run_pass_here(Operator op) {
           // neighbourhood without making anything worse.
           if (!ok && shake && mesh_.face_alive(t)) {
             ctx.mode = AcceptMode::Strict;
+            ok = assisted_relocation(ctx, t, options_.assisted_tries, rng);
+          }
+          if (!ok && shake && mesh_.face_alive(t)) {
             shake_neighbourhood(ctx, t, shake_rings, rng);
             ok = mesh_.face_alive(t) && smallest_cosine(mesh_, t) >= cos_bad;
           }
@@ -300,7 +307,7 @@ RemeshReport Remesher::run(Schedule& schedule) {
 }
 
 RemeshReport Remesher::run_here(Schedule& schedule) {
-  int64_t obtuse_at_round_start = state_.obtuse;
+  state_.obtuse_at_round_start = state_.obtuse;
   report_.stop_reason = "non-obtuse";
   while (state_.obtuse > 0) {
     if (state_.operator_pass >= options_.max_passes * kOperatorCount) {
@@ -319,15 +326,11 @@ RemeshReport Remesher::run_here(Schedule& schedule) {
     PassResult pass = run_pass(op);
     state_.obtuse = pass.obtuse_after;
     state_.vertices = mesh_.live_vertices();
-    ++state_.operator_pass;
+    state_.end_pass();
     if (on_pass) on_pass(pass, state_);
     if (stopped_) {
       report_.stop_reason = out_of_time() ? "time-limit" : "interrupted";
       break;
-    }
-    if (state_.operator_pass % kOperatorCount == 0) {
-      state_.effort = state_.obtuse < obtuse_at_round_start ? std::max(0, state_.effort - 1) : state_.effort + 1;
-      obtuse_at_round_start = state_.obtuse;
     }
   }
   report_.operator_passes = state_.operator_pass;

@@ -18,8 +18,16 @@ struct ScheduleState {
   int64_t obtuse_initial = 0;
   int64_t vertices = 0;
   int operator_pass = 0;
-  int effort = 0;  // raised each round that made no progress
+  int effort = 0;  // raised each round that made little progress
   std::array<OperatorCounters, kOperatorCount> counters{};
+  int64_t obtuse_at_round_start = 0;
+
+  // Call after each pass: at the end of a round (kOperatorCount passes) the
+  // effort rises when the round removed less than a tenth of the obtuse
+  // triangles, and falls when it removed at least half. A slow creep (a
+  // few triangles a round) is treated as being stuck: the survivors need
+  // the escapes, not more rounds of the same.
+  void end_pass();
 };
 
 class Schedule {

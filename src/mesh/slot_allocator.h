@@ -50,8 +50,10 @@ class SlotAllocator {
   const std::vector<int32_t>& spare_faces() const { return faces_; }
   const std::vector<int32_t>& spare_vertices() const { return vertices_; }
   int32_t face_change() const { return face_change_; }
-  // True once any slot was taken or released: the topology changed.
+  // True once any slot was taken or released, or an edit that needs no
+  // slot (an edge flip) said so: the topology changed.
   bool edited() const { return edited_; }
+  void mark_edited() { edited_ = true; }
   int32_t vertex_change() const { return vertex_change_; }
 
  private:

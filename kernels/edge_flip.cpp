@@ -1,0 +1,126 @@
+// Edge flips, and the relocation that first raises the vertex's valence by
+// one flip. On flat parts of a surface a vertex with four neighbours can only
+// be non-obtuse when its four apex angles are exactly right (they sum to 360
+// degrees), and one with three never can: no resample of such a vertex
+// succeeds, and marching-cubes meshes are full of them. Flipping an edge of
+// the vertex's link gives it a fifth neighbour, and the relocation then
+// decides. The flip alone is only kept when the whole change commits.
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "kernels/operator.h"
+
+namespace ninety {
+
+namespace {
+
+// What a flip overwrites, so that it can be undone exactly.
+struct FlipRecord {
+  int32_t t1 = -1, t2 = -1;
+  std::array<int32_t, 6> V{}, O{};
+  std::array<int32_t, 4> outside{}, vertices{}, vertex_corner{};
+};
+
+void undo(CornerMesh& mesh, const FlipRecord& r) {
+  for (int k = 0; k < 3; ++k) {
+    mesh.V[3 * r.t1 + k] = r.V[k];
+    mesh.O[3 * r.t1 + k] = r.O[k];
+    mesh.V[3 * r.t2 + k] = r.V[3 + k];
+    mesh.O[3 * r.t2 + k] = r.O[3 + k];
+  }
+  // The outside corners pointed at the old corners again.
+  for (int k = 0; k < 6; ++k) {
+    const int32_t corner = k < 3 ? 3 * r.t1 + k : 3 * r.t2 + k - 3;
+    if (r.O[k] >= 0) mesh.O[r.O[k]] = corner;
+  }
+  for (int k = 0; k < 4; ++k) mesh.vertex_corner[r.vertices[k]] = r.vertex_corner[k];
+}
+
+Vec3 unit_normal(Vec3 a, Vec3 b, Vec3 c) { return normalized(cross(b - a, c - a)); }
+
+// Flips the edge facing corner c of triangle (w, a, b) with its neighbour
+// (d, b, a) into (w, a, d), (d, b, w). Refuses a boundary edge, an edge whose
+// flip would duplicate the edge (w, d) or leave a vertex with fewer than
+// three triangles (two at a mesh boundary), and a flip that folds: each new
+// triangle must face within the fold bound of both old ones.
+bool flip_topology(CornerMesh& mesh, int32_t c, const AngleBounds& bounds, FlipRecord& record) {
+  const int32_t oc = mesh.O[c];
+  if (oc < 0) return false;
+  const int32_t t1 = CornerMesh::face_of(c), t2 = CornerMesh::face_of(oc);
+  const int32_t w = mesh.V[c], a = mesh.V[CornerMesh::next(c)], b = mesh.V[CornerMesh::prev(c)], d = mesh.V[oc];
+  if (w == d) return false;
+  std::vector<int32_t> corners;
+  mesh.corners_around(w, corners);
+  for (int32_t k : corners)
+    if (mesh.V[CornerMesh::next(k)] == d || mesh.V[CornerMesh::prev(k)] == d) return false;
+  for (int32_t v : {a, b}) {
+    const int32_t least = mesh.is_boundary_vertex(v) ? 2 : 3;
+    if (mesh.valence(v) - 1 < least) return false;
+  }
+  const Vec3 pw = position(mesh, w), pa = position(mesh, a), pb = position(mesh, b), pd = position(mesh, d);
+  const Vec3 n1 = unit_normal(pw, pa, pb), n2 = unit_normal(pd, pb, pa);
+  const Vec3 m1 = unit_normal(pw, pa, pd), m2 = unit_normal(pd, pb, pw);
+  for (const Vec3& m : {m1, m2})
+    if (!(dot(m, n1) >= bounds.cos_fold && dot(m, n2) >= bounds.cos_fold)) return false;
+
+  record.t1 = t1;
+  record.t2 = t2;
+  for (int k = 0; k < 3; ++k) {
+    record.V[k] = mesh.V[3 * t1 + k];
+    record.O[k] = mesh.O[3 * t1 + k];
+    record.V[3 + k] = mesh.V[3 * t2 + k];
+    record.O[3 + k] = mesh.O[3 * t2 + k];
+  }
+  record.vertices = {w, a, b, d};
+  for (int k = 0; k < 4; ++k) record.vertex_corner[k] = mesh.vertex_corner[record.vertices[k]];
+  // The corners outside the quad, across its edges w-a, a-d, d-b, b-w.
+  const int32_t out_wa = mesh.O[CornerMesh::prev(c)], out_bw = mesh.O[CornerMesh::next(c)];
+  const int32_t out_ad = mesh.O[CornerMesh::next(oc)], out_db = mesh.O[CornerMesh::prev(oc)];
+  record.outside = {out_wa, out_ad, out_db, out_bw};
+
+  auto set = [&](int32_t corner, int32_t vertex, int32_t opposite) {
+    mesh.V[corner] = vertex;
+    mesh.O[corner] = opposite;
+    if (opposite >= 0) mesh.O[opposite] = corner;
+  };
+  set(3 * t1, w, out_ad);
+  set(3 * t1 + 1, a, 3 * t2 + 1);
+  set(3 * t1 + 2, d, out_wa);
+  set(3 * t2, d, out_bw);
+  set(3 * t2 + 1, b, 3 * t1 + 1);
+  set(3 * t2 + 2, w, out_db);
+  // Each vertex keeps an incident corner; a boundary vertex the one that
+  // corners_around expects is found from any corner, so any will do.
+  mesh.vertex_corner[w] = 3 * t1;
+  mesh.vertex_corner[a] = 3 * t1 + 1;
+  mesh.vertex_corner[d] = 3 * t2;
+  mesh.vertex_corner[b] = 3 * t2 + 1;
+  return true;
+}
+
+}  // namespace
+
+bool flip_then_relocate(OperatorContext& ctx, int32_t t, RandomStream& rng) {
+  CornerMesh& mesh = ctx.mesh;
+  const int32_t first = largest_angle_corner(mesh, t);
+  for (int32_t corner : {first, CornerMesh::next(first), CornerMesh::prev(first)}) {
+    const int32_t v = mesh.V[corner];
+    if (mesh.is_boundary_vertex(v)) continue;
+    // Each edge of v's link, in the order of v's corners.
+    std::vector<int32_t> corners;
+    mesh.corners_around(v, corners);
+    for (int32_t k : corners) {
+      FlipRecord record;
+      if (!flip_topology(mesh, k, ctx.bounds, record)) continue;
+      if (relocate_vertex(ctx, v, AcceptMode::Strict, rng)) {
+        if (ctx.slots) ctx.slots->mark_edited();
+        return true;
+      }
+      undo(mesh, record);
+    }
+  }
+  return false;
+}
+
+}  // namespace ninety
