@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 size=${1:-30000}
 limit=${2:-120}
-bin=./build/ninety
+bin=${NINETY:-./build/ninety}  # the binary to measure
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 $bin gen sphere --size "$size" --seed 2 -o "$dir/mc_sphere.obj" >/dev/null

@@ -5,7 +5,9 @@
 // degrees: no single-vertex move can fix them, but a small move of a ring
 // vertex can open the room the vertex needs. The pair is kept only when the
 // bad triangles of the two stars strictly drop; otherwise both positions are
-// restored, so a failed attempt leaves the mesh exactly as it was.
+// restored, so a failed attempt leaves the mesh exactly as it was. Every
+// triangle either move can touch lies within two edges of the vertex, so the
+// count over those is the mesh's count.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -16,15 +18,6 @@ namespace ninety {
 
 namespace {
 
-// The bad triangles among `faces` and their largest angle.
-int32_t bad_among(const CornerMesh& mesh, const std::vector<int32_t>& faces, double cos_bad) {
-  int32_t n = 0;
-  for (int32_t t : faces)
-    n += is_bad_triangle(position(mesh, mesh.V[3 * t]), position(mesh, mesh.V[3 * t + 1]),
-                         position(mesh, mesh.V[3 * t + 2]), cos_bad);
-  return n;
-}
-
 void set_position(CornerMesh& mesh, int32_t v, Vec3 p) {
   mesh.x[v] = p.x;
   mesh.y[v] = p.y;
@@ -33,41 +26,81 @@ void set_position(CornerMesh& mesh, int32_t v, Vec3 p) {
 
 }  // namespace
 
+void faces_near_vertex(const CornerMesh& mesh, int32_t v, std::vector<int32_t>& out) {
+  std::vector<int32_t> ring{v}, corners, star;
+  mesh.corners_around(v, corners);
+  for (int32_t c : corners) {
+    ring.push_back(mesh.V[CornerMesh::next(c)]);
+    ring.push_back(mesh.V[CornerMesh::prev(c)]);
+  }
+  const std::size_t one_ring = ring.size();
+  for (std::size_t i = 1; i < one_ring; ++i) {
+    mesh.corners_around(ring[i], corners);
+    for (int32_t c : corners) {
+      ring.push_back(mesh.V[CornerMesh::next(c)]);
+      ring.push_back(mesh.V[CornerMesh::prev(c)]);
+    }
+  }
+  std::sort(ring.begin(), ring.end());
+  ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+  out.clear();
+  for (int32_t u : ring) {
+    vertex_star(mesh, u, star);
+    out.insert(out.end(), star.begin(), star.end());
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+int32_t bad_among(const CornerMesh& mesh, const std::vector<int32_t>& faces, double cos_bad) {
+  int32_t n = 0;
+  for (int32_t t : faces)
+    n += is_bad_triangle(position(mesh, mesh.V[3 * t]), position(mesh, mesh.V[3 * t + 1]),
+                         position(mesh, mesh.V[3 * t + 2]), cos_bad);
+  return n;
+}
+
+bool assist_vertex(OperatorContext& ctx, int32_t v, const std::vector<int32_t>& watched, int32_t bad_before,
+                   int tries_per_neighbour, RandomStream& rng) {
+  CornerMesh& mesh = ctx.mesh;
+  const double cos_bad = cos_degrees(ctx.bounds.max_angle);
+  std::vector<int32_t> corners, corners_r;
+  mesh.corners_around(v, corners);
+  const Vec3 pv = position(mesh, v);
+  for (int32_t k : corners) {
+    const int32_t r = mesh.V[CornerMesh::next(k)];
+    if (mesh.is_boundary_vertex(r)) continue;
+    const Vec3 pr = position(mesh, r);
+    // Random moves of r, from a tenth of its mean edge up to a half: the
+    // room v needs may be small, or r may sit far too close to v.
+    double reach = 0;
+    mesh.corners_around(r, corners_r);
+    for (int32_t c : corners_r) reach += norm(position(mesh, mesh.V[CornerMesh::next(c)]) - pr);
+    reach /= static_cast<double>(corners_r.size());
+    for (int attempt = 0; attempt < tries_per_neighbour; ++attempt) {
+      const double scale = reach * (0.1 + 0.4 * attempt / std::max(1, tries_per_neighbour - 1));
+      const Vec3 target = pr + (2.0 * scale) * Vec3{rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5};
+      Preference prefer = [&](Vec3 q) { return -norm(q - target); };
+      if (!relocate_vertex(ctx, r, AcceptMode::NonWorsening, rng, prefer)) continue;
+      if (relocate_vertex(ctx, v, AcceptMode::Strict, rng) && bad_among(mesh, watched, cos_bad) < bad_before)
+        return true;
+      set_position(mesh, v, pv);
+      set_position(mesh, r, pr);
+    }
+  }
+  return false;
+}
+
 bool assisted_relocation(OperatorContext& ctx, int32_t t, int tries_per_neighbour, RandomStream& rng) {
   CornerMesh& mesh = ctx.mesh;
   const double cos_bad = cos_degrees(ctx.bounds.max_angle);
   const int32_t first = largest_angle_corner(mesh, t);
-  std::vector<int32_t> corners, star_v, star_r, both;
+  std::vector<int32_t> watched;
   for (int32_t corner : {first, CornerMesh::next(first), CornerMesh::prev(first)}) {
     const int32_t v = mesh.V[corner];
     if (mesh.is_boundary_vertex(v)) continue;
-    vertex_star(mesh, v, star_v);
-    mesh.corners_around(v, corners);
-    for (int32_t k : corners) {
-      const int32_t r = mesh.V[CornerMesh::next(k)];
-      if (mesh.is_boundary_vertex(r)) continue;
-      vertex_star(mesh, r, star_r);
-      both = star_v;
-      both.insert(both.end(), star_r.begin(), star_r.end());
-      std::sort(both.begin(), both.end());
-      both.erase(std::unique(both.begin(), both.end()), both.end());
-      const int32_t bad_before = bad_among(mesh, both, cos_bad);
-      const Vec3 pr = position(mesh, r), pv = position(mesh, v);
-      // Small random moves of r: a quarter of its shortest edge at most.
-      double reach = std::numeric_limits<double>::infinity();
-      std::vector<int32_t> corners_r;
-      mesh.corners_around(r, corners_r);
-      for (int32_t c : corners_r) reach = std::min(reach, norm(position(mesh, mesh.V[CornerMesh::next(c)]) - pr));
-      for (int attempt = 0; attempt < tries_per_neighbour; ++attempt) {
-        const Vec3 target = pr + (0.5 * reach) * Vec3{rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5};
-        Preference prefer = [&](Vec3 q) { return -norm(q - target); };
-        if (!relocate_vertex(ctx, r, AcceptMode::NonWorsening, rng, prefer)) continue;
-        if (relocate_vertex(ctx, v, AcceptMode::Strict, rng) && bad_among(mesh, both, cos_bad) < bad_before)
-          return true;
-        set_position(mesh, v, pv);
-        set_position(mesh, r, pr);
-      }
-    }
+    faces_near_vertex(mesh, v, watched);
+    if (assist_vertex(ctx, v, watched, bad_among(mesh, watched, cos_bad), tries_per_neighbour, rng)) return true;
   }
   return false;
 }

@@ -1,7 +1,8 @@
 // Edge flips, and the relocation that first raises the vertex's valence by
 // one flip. On flat parts of a surface a vertex with four neighbours can only
 // be non-obtuse when its four apex angles are exactly right (they sum to 360
-// degrees), and one with three never can: no resample of such a vertex
+// degrees), and one with three never can; nor can a vertex with two
+// triangles on a straight stretch of boundary. No resample of such a vertex
 // succeeds, and marching-cubes meshes are full of them. Flipping an edge of
 // the vertex's link gives it a fifth neighbour, and the relocation then
 // decides. The flip alone is only kept when the whole change commits.
@@ -101,19 +102,33 @@ bool flip_topology(CornerMesh& mesh, int32_t c, const AngleBounds& bounds, FlipR
 
 }  // namespace
 
-bool flip_then_relocate(OperatorContext& ctx, int32_t t, RandomStream& rng) {
+bool flip_then_relocate(OperatorContext& ctx, int32_t t, RandomStream& rng, int assist_tries) {
   CornerMesh& mesh = ctx.mesh;
+  const double cos_bad = cos_degrees(ctx.bounds.max_angle);
   const int32_t first = largest_angle_corner(mesh, t);
+  std::vector<int32_t> watched;
   for (int32_t corner : {first, CornerMesh::next(first), CornerMesh::prev(first)}) {
+    // A boundary vertex too: on a straight boundary a vertex with two
+    // triangles needs both apex angles exactly right.
     const int32_t v = mesh.V[corner];
-    if (mesh.is_boundary_vertex(v)) continue;
     // Each edge of v's link, in the order of v's corners.
     std::vector<int32_t> corners;
     mesh.corners_around(v, corners);
+    // Flips keep the triangle slots, so the triangles near v before the
+    // flip are every one the flip and the moves after it can change.
+    // The assisted variant only for the rigid vertices this is about (four
+    // triangles inside, two on a boundary): it costs dozens of relocations.
+    const bool assist = assist_tries > 0 && static_cast<int>(corners.size()) <= (mesh.is_boundary_vertex(v) ? 2 : 4);
+    int32_t bad_before = 0;
+    if (assist) {
+      faces_near_vertex(mesh, v, watched);
+      bad_before = bad_among(mesh, watched, cos_bad);
+    }
     for (int32_t k : corners) {
       FlipRecord record;
       if (!flip_topology(mesh, k, ctx.bounds, record)) continue;
-      if (relocate_vertex(ctx, v, AcceptMode::Strict, rng)) {
+      if (relocate_vertex(ctx, v, AcceptMode::Strict, rng) ||
+          (assist && assist_vertex(ctx, v, watched, bad_before, assist_tries, rng))) {
         if (ctx.slots) ctx.slots->mark_edited();
         return true;
       }

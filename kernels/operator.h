@@ -80,12 +80,22 @@ int shake_neighbourhood(OperatorContext& ctx, int32_t t, int rings, RandomStream
 // For a bad triangle t that resists: give one of its interior vertices a
 // further neighbour by flipping an edge of its link, then relocate it
 // (strictly); the flip is undone when the relocation fails. See edge_flip.cpp.
-bool flip_then_relocate(OperatorContext& ctx, int32_t t, RandomStream& rng);
+// With `assist_tries` > 0, an assisted relocation (below) follows a failed
+// strict one before the flip is undone.
+bool flip_then_relocate(OperatorContext& ctx, int32_t t, RandomStream& rng, int assist_tries = 0);
 // For a bad triangle t that resists: relocate one of its interior vertices
 // after first moving one of its neighbours a little (non-worsening), up to
 // `tries_per_neighbour` times per neighbour; kept only when the two stars'
 // bad triangles strictly drop. See assisted_relocation.cpp.
 bool assisted_relocation(OperatorContext& ctx, int32_t t, int tries_per_neighbour, RandomStream& rng);
+// The parts, for flip-then-relocate: the triangles with a vertex within two
+// edges of v (all that moving v or a neighbour of it can change); the bad
+// ones among `faces`; and the assisted relocation of v itself, kept when the
+// bad triangles among `watched` drop below `bad_before`.
+void faces_near_vertex(const CornerMesh& mesh, int32_t v, std::vector<int32_t>& out);
+int32_t bad_among(const CornerMesh& mesh, const std::vector<int32_t>& faces, double cos_bad);
+bool assist_vertex(OperatorContext& ctx, int32_t v, const std::vector<int32_t>& watched, int32_t bad_before,
+                   int tries_per_neighbour, RandomStream& rng);
 // The triangle's corner with the largest angle.
 int32_t largest_angle_corner(const CornerMesh& mesh, int32_t t);
 

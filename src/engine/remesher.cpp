@@ -240,7 +240,7 @@ PassResult Remesher::run_pass_here(Operator op) {
           RandomStream rng(options_.seed, pass_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op));
           bool ok = apply_operator(op, ctx, t, rng);
           if (!ok && flip && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad)
-            ok = flip_then_relocate(ctx, t, rng);
+            ok = flip_then_relocate(ctx, t, rng, shake ? options_.assisted_tries : 0);
           if (!ok && relax && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) {
             ctx.mode = AcceptMode::Improving;
             ok = apply_operator(op, ctx, t, rng);
