@@ -1,22 +1,36 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets with ASan + UBSan (clang from Debian's
-# packages) into build-fuzz/, and runs each for SECONDS (default 60) on the
-# seed corpus in fuzz/corpus. Crashes land in build-fuzz/crash-*; each one
-# found becomes a regression test in tests/.
-# usage: fuzz/build.sh [SECONDS]
+# Builds the libFuzzer targets fuzz/fuzz_*.cpp (ASan + UBSan, clang from
+# Debian's packages; fuzz/CMakeLists.txt) into build-fuzz/ and runs each for
+# SECONDS (default 60) from its seed corpus fuzz/corpus/<target>/, keeping
+# what it learns in build-fuzz/corpus/<target>/. Exits non-zero when any
+# target finds a crash, a sanitizer report, a leak, a timeout (a unit over
+# 30 s) or an out-of-memory; the input is left in build-fuzz/artifacts/<target>/
+# and the log in build-fuzz/<target>.log. Each crash found becomes a
+# regression test in tests/. fuzz/lsan.supp says why one leak report is
+# suppressed.
+# usage: fuzz/build.sh [SECONDS [TARGET...]]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
+shift || true
 out=build-fuzz
-mkdir -p "$out"
-flags=(-std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-       -Isrc -I. -isystem /usr/include/eigen3)
-io_sources=(src/io/*.cpp src/quality/*.cpp src/mesh/*.cpp src/surface/*.cpp)
-engine_sources=(src/engine/*.cpp kernels/*.cpp)
-clang++ "${flags[@]}" fuzz/fuzz_readers.cpp "${io_sources[@]}" -o "$out/fuzz_readers" -lembree3 -ltbb
-clang++ "${flags[@]}" fuzz/fuzz_remesh.cpp "${io_sources[@]}" "${engine_sources[@]}" -o "$out/fuzz_remesh" -lembree3 -ltbb
-for target in fuzz_readers fuzz_remesh; do
-  mkdir -p "$out/corpus_$target"
-  (cd "$out" && ./$target -max_total_time="$seconds" -rss_limit_mb=4096 -artifact_prefix=./ \
-      "corpus_$target" ../fuzz/corpus 2>&1 | tail -n 3)
+cxx=$(command -v clang++-14 || command -v clang++)
+cmake -S fuzz -B "$out" -DCMAKE_CXX_COMPILER="$cxx" > /dev/null
+cmake --build "$out" -j"$(nproc)"
+
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || for source in fuzz/fuzz_*.cpp; do targets+=("$(basename "$source" .cpp)"); done
+failed=()
+for t in "${targets[@]}"; do
+  mkdir -p "$out/corpus/$t" "$out/artifacts/$t"
+  if LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp" "$out/$t" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 -print_final_stats=1 \
+       -artifact_prefix="$out/artifacts/$t/" "$out/corpus/$t" "fuzz/corpus/$t" > "$out/$t.log" 2>&1; then
+    runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$out/$t.log")
+    echo "$t: $runs runs in $seconds s, no crash ($(find "$out/corpus/$t" -type f | wc -l) corpus inputs)"
+  else
+    echo "$t: FAILED (log $out/$t.log, input in $out/artifacts/$t/):"
+    grep -A 40 -m 1 -E "^==[0-9]+==|runtime error|ERROR: libFuzzer" "$out/$t.log" || tail -n 40 "$out/$t.log"
+    failed+=("$t")
+  fi
 done
+[ ${#failed[@]} -eq 0 ] || { echo "fuzzing found a problem in: ${failed[*]}"; exit 1; }
