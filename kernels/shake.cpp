@@ -36,7 +36,12 @@ int shake_neighbourhood(OperatorContext& ctx, int32_t t, int rings, RandomStream
     for (int32_t c : corners_v) reach = std::max(reach, norm(position(mesh, mesh.V[CornerMesh::next(c)]) - p));
     const Vec3 target = p + (0.5 * reach) * Vec3{rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5};
     Preference prefer = [&](Vec3 q) { return -norm(q - target); };
-    if (relocate_vertex(ctx, v, AcceptMode::NonWorsening, rng, prefer)) ++moved;
+    // Half of the moves go to the vertex's best position instead (fewest
+    // obtuse, then the smallest largest angle, then the largest smallest
+    // angle, in its star): survivors often sit a fraction of a degree from
+    // feasible, which such a move can close and a random one mostly does not.
+    const bool best = rng.uniform() < 0.5;
+    if (relocate_vertex(ctx, v, AcceptMode::NonWorsening, rng, best ? Preference() : prefer)) ++moved;
   }
   return moved;
 }
