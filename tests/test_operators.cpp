@@ -258,6 +258,41 @@ TEST_CASE("operators: a failed flip-then-relocate or assisted relocation leaves 
   }
 }
 
+TEST_CASE("operators: a two-triangle vertex on a straight boundary is removed", "[operators]") {
+  // Vertex 1 sits on the straight bottom edge with two triangles, whose
+  // angles at it sum to 180 degrees: one of them is obtuse wherever it
+  // slides. Removing it leaves the acute triangle (0, 2, 3).
+  auto strip = [](double x3, double y3) {
+    FlatMesh f;
+    f.add_vertex(0, 0, 0);
+    f.add_vertex(1, 0, 0);
+    f.add_vertex(2, 0, 0);
+    f.add_vertex(x3, y3, 0);
+    f.add_face(0, 1, 3);
+    f.add_face(1, 2, 3);
+    return f;
+  };
+  {
+    Bench b(strip(1.1, 1.4));
+    REQUIRE(bad_count(b.mesh, 0.0) == 1);
+    auto ctx = b.context();
+    REQUIRE(remove_boundary_vertex(ctx, 1));
+    CHECK(check_corner_mesh(b.mesh).empty());
+    CHECK(b.mesh.live_faces() == 1);
+    CHECK(b.mesh.live_vertices() == 3);
+    CHECK(bad_count(b.mesh, 0.0) == 0);
+  }
+  {
+    // Here the merged triangle would be obtuse too: refused, nothing changed.
+    Bench b(strip(1.1, 0.9));
+    test::Snapshot before(b.mesh);
+    auto ctx = b.context();
+    CHECK_FALSE(remove_boundary_vertex(ctx, 1));
+    CHECK_FALSE(remove_boundary_vertex(ctx, 0));  // one triangle only
+    CHECK(before.same_as(b.mesh));
+  }
+}
+
 TEST_CASE("operators: a boundary vertex slides along the boundary, corners stay", "[operators]") {
   // A strip whose bottom boundary vertex 2 is pushed sideways: sliding it
   // back along the straight bottom edge repairs its triangles.

@@ -1,0 +1,64 @@
+// Boundary vertex removal: a mesh-boundary vertex with only two triangles, on
+// a nearly straight stretch of boundary, is removed and its two triangles
+// become one. Such a vertex can only be non-obtuse when both its angles are
+// exactly right (they sum to 180 degrees on a straight boundary), so no
+// sliding of it succeeds; taking it out is the ejection of the boundary.
+// The boundary keeps its polyline: the two neighbours stay where they are,
+// and the vertex lay on the straight segment between them.
+#include <cmath>
+
+#include "kernels/operator.h"
+
+namespace ninety {
+
+namespace {
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+// The largest turn of the boundary at the vertex that still counts as straight.
+constexpr double kStraightTurn = 5.0;
+}  // namespace
+
+bool remove_boundary_vertex(OperatorContext& ctx, int32_t v) {
+  CornerMesh& mesh = ctx.mesh;
+  VoidRegion fan;
+  if (!build_boundary_fan(mesh, v, fan) || fan.faces.size() != 2) return false;
+  // The fan is (r0, r1, v), (r1, r2, v); the boundary runs r2 -> v -> r0.
+  const int32_t r0 = fan.ring[0], r1 = fan.ring[1], r2 = fan.ring[2];
+  const Vec3 pv = position(mesh, v), p0 = position(mesh, r0), p1 = position(mesh, r1), p2 = position(mesh, r2);
+  if (dot(normalized(pv - p2), normalized(p0 - pv)) < std::cos(kStraightTurn * kDegree)) return false;
+  // r1 loses a triangle; the edge r2 -> r0 must not exist yet.
+  if (!mesh.is_boundary_vertex(r1) && mesh.valence(r1) - 1 < 3) return false;
+  std::vector<int32_t> corners;
+  mesh.corners_around(r0, corners);
+  for (int32_t c : corners)
+    if (mesh.V[CornerMesh::next(c)] == r2 || mesh.V[CornerMesh::prev(c)] == r2) return false;
+  // The new triangle keeps the bounds and faces like the two it replaces.
+  double angles[3];
+  triangle_angles(p0, p1, p2, angles);
+  for (double a : angles)
+    if (a > ctx.bounds.max_angle - ctx.bounds.margin || a < ctx.bounds.min_angle + ctx.bounds.margin) return false;
+  const Vec3 n = normalized(cross(p1 - p0, p2 - p0));
+  for (const Vec3& old : fan.inner_normal)
+    if (!(dot(n, old) >= ctx.bounds.cos_fold)) return false;
+
+  SlotAllocator serial(mesh);
+  SlotAllocator& slots = ctx.slots ? *ctx.slots : serial;
+  for (int32_t t : fan.faces) slots.release_face(t);
+  slots.release_vertex(v);
+  const int32_t t = slots.take_face();
+  const int32_t across_01 = fan.outside[0], across_12 = fan.outside[1];
+  mesh.V[3 * t] = r0;
+  mesh.V[3 * t + 1] = r1;
+  mesh.V[3 * t + 2] = r2;
+  mesh.O[3 * t] = across_12;  // faces r1 -> r2
+  mesh.O[3 * t + 1] = -1;     // faces r2 -> r0: the boundary
+  mesh.O[3 * t + 2] = across_01;
+  if (across_12 >= 0) mesh.O[across_12] = 3 * t;
+  if (across_01 >= 0) mesh.O[across_01] = 3 * t + 2;
+  mesh.vertex_corner[r0] = 3 * t;
+  mesh.vertex_corner[r1] = 3 * t + 1;
+  mesh.vertex_corner[r2] = 3 * t + 2;
+  if (static_cast<std::size_t>(v) < ctx.boundary.segment_of_vertex.size()) ctx.boundary.segment_of_vertex[v] = -1;
+  return true;
+}
+
+}  // namespace ninety
