@@ -1,6 +1,8 @@
 // Tests of compute_stats and its JSON / text renderings.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
+#include <stdexcept>
 #include <string>
 
 #include "quality/angles.h"
@@ -178,4 +180,16 @@ TEST_CASE("stats: JSON and text renderings", "[stats]") {
   const std::string text = stats_to_text(s);
   CHECK_THAT(text, Catch::Contains("faces") && Catch::Contains("genus") &&
                        Catch::Contains("[ 40,  50)") && Catch::Contains("[170, 180]"));
+}
+
+// Found by ASan (scripts/ci_sanitizers.sh): the angles were computed before
+// the indices were checked, reading positions past the end of the arrays.
+// With an index this large the read also crashes a build without ASan.
+TEST_CASE("stats: a face indexing a missing vertex is refused before any position is read", "[stats]") {
+  FlatMesh m;
+  m.add_vertex(0, 0, 0);
+  m.add_vertex(1, 0, 0);
+  m.add_vertex(0, 1, 0);
+  m.add_face(0, 1, INT32_MAX);
+  CHECK_THROWS_AS(compute_stats(m), std::invalid_argument);
 }

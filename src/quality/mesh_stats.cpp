@@ -88,6 +88,9 @@ MeshStats compute_stats(const FlatMesh& mesh, double max_angle_deg) {
   stats.faces = mesh.num_faces();
   stats.max_angle_limit = max_angle_deg;
   stats.bbox_diagonal = bbox_diagonal(mesh);
+  // First, as it checks that every face indexes an existing vertex (the
+  // angles below read the positions; ASan caught them reading past the end).
+  const VertexCorners adjacency = build_vertex_corners(mesh);
 
   // Angles. NaN angles (from NaN coordinates) are left out of everything.
   double min_angle = std::numeric_limits<double>::infinity();
@@ -108,7 +111,6 @@ MeshStats compute_stats(const FlatMesh& mesh, double max_angle_deg) {
                   : 0.0;
 
   // Edges, boundary, and vertex fans.
-  const VertexCorners adjacency = build_vertex_corners(mesh);
   std::vector<std::pair<int32_t, int32_t>> boundary;
   walk_vertex_stars(
       mesh, adjacency,
