@@ -5,19 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(cmake g++ make libembree-dev libtbb-dev libeigen3-dev nlohmann-json3-dev catch2
-          libxtensor-dev libxsimd-dev pybind11-dev python3-dev python3-numpy)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "installing: ${missing[*]}"
-  sudo=""
-  [ "$(id -u)" -ne 0 ] && sudo=sudo
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+bash scripts/install_missing.sh cmake g++ make libembree-dev libtbb-dev libeigen3-dev nlohmann-json3-dev \
+  catch2 libxtensor-dev libxsimd-dev pybind11-dev python3-dev python3-numpy
 
 # The Python module and its test want Debian's python3 (it has numpy), not
 # whatever python3 comes first on PATH.
