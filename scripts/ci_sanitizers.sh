@@ -23,17 +23,21 @@ build() {  # DIR SANITIZER-FLAGS [MORE-COMPILE-FLAGS]
   cmake -S . -B "$1" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
     -DCMAKE_CXX_FLAGS="$2 -fno-omit-frame-pointer ${3:-}" -DCMAKE_EXE_LINKER_FLAGS="$2" \
     -DNINETY_BUILD_PYTHON=OFF -DNINETY_BUILD_BENCH=OFF > /dev/null
+  local t=$SECONDS
   cmake --build "$1" -j"$(nproc)" --target ninety ninety_tests
+  echo "$1: built in $((SECONDS - t)) s"
 }
 
 run_tests() {  # DIR CTEST-ARGS...
   local dir=$1 reports=$PWD/$1/sanitizer-reports status=0
   shift
+  local t=$SECONDS
   rm -rf "$reports" && mkdir -p "$reports"
   ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:log_path=$reports/asan" \
   UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$reports/ubsan" \
   TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/scripts/tsan.supp:log_path=$reports/tsan" \
     ctest --test-dir "$dir" --output-on-failure -j2 "$@" || status=1
+  echo "$dir: tests ran in $((SECONDS - t)) s"
   if compgen -G "$reports/*" > /dev/null; then
     cat "$reports"/*
     echo "sanitizer reports in $reports"
