@@ -15,30 +15,57 @@ namespace {
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 // The largest turn of the boundary at the vertex that still counts as straight.
 constexpr double kStraightTurn = 5.0;
+
+// The checks of the merged triangle (r0, r1, r2): within the bounds, facing
+// like the two it replaces.
+bool merged_triangle_fits(const CornerMesh& mesh, const VoidRegion& fan, const AngleBounds& bounds) {
+  const Vec3 p0 = position(mesh, fan.ring[0]), p1 = position(mesh, fan.ring[1]), p2 = position(mesh, fan.ring[2]);
+  double angles[3];
+  triangle_angles(p0, p1, p2, angles);
+  for (double a : angles)
+    if (a > bounds.max_angle - bounds.margin || a < bounds.min_angle + bounds.margin) return false;
+  const Vec3 n = normalized(cross(p1 - p0, p2 - p0));
+  for (const Vec3& old : fan.inner_normal)
+    if (!(dot(n, old) >= bounds.cos_fold)) return false;
+  return true;
+}
+
 }  // namespace
 
-bool remove_boundary_vertex(OperatorContext& ctx, int32_t v) {
+bool remove_boundary_vertex(OperatorContext& ctx, int32_t v, RandomStream& rng) {
   CornerMesh& mesh = ctx.mesh;
   VoidRegion fan;
   if (!build_boundary_fan(mesh, v, fan) || fan.faces.size() != 2) return false;
   // The fan is (r0, r1, v), (r1, r2, v); the boundary runs r2 -> v -> r0.
   const int32_t r0 = fan.ring[0], r1 = fan.ring[1], r2 = fan.ring[2];
-  const Vec3 pv = position(mesh, v), p0 = position(mesh, r0), p1 = position(mesh, r1), p2 = position(mesh, r2);
+  const Vec3 pv = position(mesh, v), p0 = position(mesh, r0), p2 = position(mesh, r2);
   if (dot(normalized(pv - p2), normalized(p0 - pv)) < std::cos(kStraightTurn * kDegree)) return false;
   // r1 loses a triangle; the edge r2 -> r0 must not exist yet.
-  if (!mesh.is_boundary_vertex(r1) && mesh.valence(r1) - 1 < 3) return false;
+  const bool r1_inside = !mesh.is_boundary_vertex(r1);
+  if (r1_inside && mesh.valence(r1) - 1 < 3) return false;
   std::vector<int32_t> corners;
   mesh.corners_around(r0, corners);
   for (int32_t c : corners)
     if (mesh.V[CornerMesh::next(c)] == r2 || mesh.V[CornerMesh::prev(c)] == r2) return false;
-  // The new triangle keeps the bounds and faces like the two it replaces.
-  double angles[3];
-  triangle_angles(p0, p1, p2, angles);
-  for (double a : angles)
-    if (a > ctx.bounds.max_angle - ctx.bounds.margin || a < ctx.bounds.min_angle + ctx.bounds.margin) return false;
-  const Vec3 n = normalized(cross(p1 - p0, p2 - p0));
-  for (const Vec3& old : fan.inner_normal)
-    if (!(dot(n, old) >= ctx.bounds.cos_fold)) return false;
+  if (!merged_triangle_fits(mesh, fan, ctx.bounds)) {
+    // Usually r1 sits too close to the boundary for the merged triangle:
+    // move it (without making anything worse) toward the apex of a
+    // right-angle-free triangle over r0 r2, then look again. Moving r1
+    // reads three rings out: only with the wide voids, whose patches the
+    // engine makes that large.
+    if (!r1_inside || !ctx.wide_voids) return false;
+    const Vec3 p1 = position(mesh, r1), mid = 0.5 * (p0 + p2);
+    const Vec3 up = normalized(p1 - mid - dot(p1 - mid, normalized(p2 - p0)) * normalized(p2 - p0));
+    const Vec3 target = mid + (0.7 * norm(p2 - p0)) * up;
+    Preference prefer = [&](Vec3 q) { return -norm(q - target); };
+    if (!relocate_vertex(ctx, r1, AcceptMode::NonWorsening, rng, prefer)) return false;
+    if (!merged_triangle_fits(mesh, fan, ctx.bounds)) {
+      mesh.x[r1] = p1.x;
+      mesh.y[r1] = p1.y;
+      mesh.z[r1] = p1.z;
+      return false;
+    }
+  }
 
   SlotAllocator serial(mesh);
   SlotAllocator& slots = ctx.slots ? *ctx.slots : serial;

@@ -96,7 +96,7 @@ bool apply_operator(Operator op, OperatorContext& ctx, int32_t t, RandomStream& 
       for (auto [u, v] : ejection_pairs(mesh, t, ctx.wide_voids))
         if (eject_edge(ctx, u, v, ctx.mode, rng)) return true;
       for (int k = 0; k < 3; ++k)
-        if (remove_boundary_vertex(ctx, mesh.V[3 * t + k])) return true;
+        if (remove_boundary_vertex(ctx, mesh.V[3 * t + k], rng)) return true;
       return false;
     case Operator::Injection:
       for (const auto& faces : injection_face_sets(mesh, t, ctx.wide_voids))

@@ -67,9 +67,10 @@ bool inject_on_boundary(OperatorContext& ctx, const std::vector<int32_t>& faces,
                         AcceptMode mode, RandomStream& rng);
 bool inject_on_boundary_of(OperatorContext& ctx, int32_t t, AcceptMode mode, RandomStream& rng);
 // Removes mesh-boundary vertex v with two triangles on a straight stretch of
-// boundary, making its two triangles one (strictly acceptable); the
-// boundary's ejection. See boundary_removal.cpp.
-bool remove_boundary_vertex(OperatorContext& ctx, int32_t v);
+// boundary, making its two triangles one (strictly acceptable; the inner
+// neighbour may first move, non-worsening, to make room); the boundary's
+// ejection. See boundary_removal.cpp.
+bool remove_boundary_vertex(OperatorContext& ctx, int32_t v, RandomStream& rng);
 // refill_void with the context's slot allocator.
 int32_t refill_with(OperatorContext& ctx, const VoidRegion& region, Vec3 p);
 // The void-filling step shared by ejection and injection.

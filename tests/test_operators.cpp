@@ -276,7 +276,8 @@ TEST_CASE("operators: a two-triangle vertex on a straight boundary is removed", 
     Bench b(strip(1.1, 1.4));
     REQUIRE(bad_count(b.mesh, 0.0) == 1);
     auto ctx = b.context();
-    REQUIRE(remove_boundary_vertex(ctx, 1));
+    RandomStream rng(2, 0);
+    REQUIRE(remove_boundary_vertex(ctx, 1, rng));
     CHECK(check_corner_mesh(b.mesh).empty());
     CHECK(b.mesh.live_faces() == 1);
     CHECK(b.mesh.live_vertices() == 3);
@@ -287,8 +288,9 @@ TEST_CASE("operators: a two-triangle vertex on a straight boundary is removed", 
     Bench b(strip(1.1, 0.9));
     test::Snapshot before(b.mesh);
     auto ctx = b.context();
-    CHECK_FALSE(remove_boundary_vertex(ctx, 1));
-    CHECK_FALSE(remove_boundary_vertex(ctx, 0));  // one triangle only
+    RandomStream rng(2, 0);
+    CHECK_FALSE(remove_boundary_vertex(ctx, 1, rng));
+    CHECK_FALSE(remove_boundary_vertex(ctx, 0, rng));  // one triangle only
     CHECK(before.same_as(b.mesh));
   }
 }
