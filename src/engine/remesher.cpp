@@ -159,8 +159,8 @@ PassResult Remesher::run_pass_here(Operator op) {
   // triangles to turn further from the removed ones (never a flip).
   AngleBounds bounds = bounds_;
   if (state_.effort >= 3) {
-    bounds.fold_angle = 65.0;
-    bounds.crease_angle = 75.0;
+    bounds.fold_angle = state_.effort >= 8 ? 80.0 : 65.0;
+    bounds.crease_angle = state_.effort >= 8 ? 85.0 : 75.0;
     bounds.finalize();
   }
   const uint64_t pass_key = static_cast<uint64_t>(state_.operator_pass);
