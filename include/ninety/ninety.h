@@ -44,7 +44,7 @@ struct Options {
   double max_angle = 90.0;   // degrees: every angle at most this, 60..179
   double min_angle = -1.0;   // degrees, 0..59; negative = the input's own minimum angle
   std::uint64_t seed = 1;    // the same input, options and seed give the same output
-  int max_passes = 60;       // rounds of the schedule (one round = the five operator passes), >= 1
+  int max_passes = 100;      // rounds of the schedule (one round = the five operator passes), >= 1
   double time_limit = 300.0; // wall-clock seconds, >= 0; the run always ends
   int threads = 0;           // worker threads, 0 = all cores (the result does not depend on it)
   int darts = 12;            // darts per refinement level of the sampler, >= 1

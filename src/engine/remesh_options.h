@@ -14,7 +14,7 @@ struct RemeshOptions {
   double max_angle = 90.0;        // degrees: every angle at most this
   double min_angle = -1.0;        // degrees; negative = the input's own minimum angle
   uint64_t seed = 1;
-  int max_passes = 60;            // rounds of the schedule (a round = 5 operator passes)
+  int max_passes = 100;           // rounds of the schedule (a round = 5 operator passes)
   double time_limit = 300.0;      // seconds
   int threads = 0;                // 0 = all cores
   bool quiet = false;             // no progress line on stderr
