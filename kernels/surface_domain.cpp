@@ -17,7 +17,10 @@ void surface_domain(const SurfaceIndex& surface, Vec3 center, double radius, Vec
     // vertex that keeps the void's orientation.
     if (dot(surface.triangle_normal(t), mean_normal) < 0.2) continue;
     Vec3 a = surface.corner(t, 0), b = surface.corner(t, 1), c = surface.corner(t, 2);
-    if (norm(closest_point_on_triangle(center, a, b, c) - center) > radius) continue;
+    // A corner inside the ball decides at once (most do); else the exact test.
+    const double r2 = radius * radius;
+    const bool corner_inside = norm2(a - center) <= r2 || norm2(b - center) <= r2 || norm2(c - center) <= r2;
+    if (!corner_inside && norm(closest_point_on_triangle(center, a, b, c) - center) > radius) continue;
     out.points.insert(out.points.end(), {a, b, c});
   }
 }
