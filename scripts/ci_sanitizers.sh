@@ -20,7 +20,7 @@ asan_exclude='too big for the memory allowed|cmake consumer'
 tsan_include='^determinism:|^e2e:|^cli: SIG|--check'
 
 build() {  # DIR SANITIZER-FLAGS [MORE-COMPILE-FLAGS]
-  cmake -S . -B "$1" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+  cmake -S . -B "$1" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-Og -g1" \
     -DCMAKE_CXX_FLAGS="$2 -fno-omit-frame-pointer ${3:-}" -DCMAKE_EXE_LINKER_FLAGS="$2" \
     -DNINETY_BUILD_PYTHON=OFF -DNINETY_BUILD_BENCH=OFF > /dev/null
   local t=$SECONDS
@@ -46,6 +46,16 @@ run_tests() {  # DIR CTEST-ARGS...
   return $status
 }
 
+# The TSan set-up must report a race between loop bodies and nothing else
+# (scripts/tsan/selftest.cpp).
+tsan_selftest() {
+  local exe=build-tsan/tsan_selftest options="halt_on_error=1:suppressions=$PWD/scripts/tsan.supp"
+  c++ -std=c++17 -Og -g1 -fsanitize=thread -I"$PWD/scripts/tsan" "$PWD/scripts/tsan/selftest.cpp" -o "$exe" -ltbb
+  TSAN_OPTIONS="$options" "$exe" clean || { echo "TSan self-test: a report without a race"; return 1; }
+  if TSAN_OPTIONS="$options" "$exe" race 2> /dev/null; then echo "TSan self-test: the race went unreported"; return 1; fi
+  echo "TSan self-test: the race is reported, the rest is not"
+}
+
 sanitizers=("$@")
 [ $# -gt 0 ] || sanitizers=(asan tsan)
 status=0
@@ -62,8 +72,9 @@ for s in "${sanitizers[@]}"; do
             NINETY_NO_ASLR=1 setarch "$(uname -m)" -R bash scripts/ci_sanitizers.sh tsan || status=1
             continue
           fi
-          # scripts/tsan/tbb/parallel_for.h tells TSan what TBB synchronises.
+          # scripts/tsan/tbb/ tells TSan what TBB synchronises (see there).
           build build-tsan "-fsanitize=thread" "-I$PWD/scripts/tsan"
+          tsan_selftest || status=1
           run_tests build-tsan -R "$tsan_include" || status=1 ;;
     *) echo "unknown sanitizer '$s' (asan, tsan)"; exit 2 ;;
   esac

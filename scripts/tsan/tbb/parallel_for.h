@@ -1,13 +1,15 @@
 // For the ThreadSanitizer build only (scripts/ci_sanitizers.sh puts
-// scripts/tsan/ first on the include path): <tbb/parallel_for.h> plus what
-// TSan cannot see by itself. TBB is a Debian binary, not instrumented, so the
-// hand-off of work to its threads (through its own atomics) is invisible to
-// TSan, which then reports every write before a parallel_for and read in its
-// body as a race. This overload for blocked ranges (more specialized than
-// TBB's, so the project's calls pick it) states TBB's documented guarantee
-// and no more: all that precedes the call happens before every body, and
-// every body happens before the call returns. Bodies of one call get no
-// order among themselves, so races between them are still reported.
+// scripts/tsan/ first on the include path, so the project's
+// <tbb/parallel_for.h> and <tbb/parallel_reduce.h> are these files). TBB is a
+// Debian binary, not instrumented: how it hands work to its threads (its own
+// atomics and task pool) is invisible to TSan, which then reports every write
+// before a parallel loop and read in its body as a race. These overloads (for
+// blocked ranges and index ranges, more specialized than TBB's, so the
+// project's calls pick them) state TBB's documented guarantees to TSan and no
+// more: what precedes the call happens before every body; every body happens
+// before the call returns; a body copied by the thread that split a task is
+// published before it runs. Bodies of one call get no order among
+// themselves, so races between them are still reported.
 #pragma once
 #include <oneapi/tbb/parallel_for.h>
 
@@ -16,17 +18,63 @@ extern "C" void __tsan_release(void* addr);
 
 namespace tbb {
 inline namespace v1 {
+namespace tsan_detail {
 
-template <typename Value, typename Body>
-void parallel_for(const blocked_range<Value>& range, const Body& body) {
-  char fork = 0, join = 0;  // two addresses, as TSan synchronisation objects
-  __tsan_release(&fork);
-  detail::d1::parallel_for(range, [&](const blocked_range<Value>& part) {
-    __tsan_acquire(&fork);
-    body(part);
-    __tsan_release(&join);
+// Addresses only, as TSan synchronisation objects.
+inline void release(const void* address) { __tsan_release(const_cast<void*>(address)); }
+inline void acquire(const void* address) { __tsan_acquire(const_cast<void*>(address)); }
+
+// A call's body as TBB copies it into its tasks: each copy is released at its
+// own address once made (the first right before the call) and acquired there
+// before it is read, to be copied again or run; every run then releases `join`.
+template <typename Body>
+struct PublishedBody {
+  const Body* body;
+  const char* join;
+  PublishedBody(const Body& b, const char& j) : body(&b), join(&j) { release(this); }
+  PublishedBody(const PublishedBody& other) : body(nullptr), join(nullptr) {
+    acquire(&other);
+    body = other.body, join = other.join;
+    release(this);
+  }
+  PublishedBody& operator=(const PublishedBody&) = delete;
+  template <typename Range>
+  void operator()(const Range& part) const {
+    acquire(this);
+    (*body)(part);
+    release(join);
+  }
+};
+
+template <typename Index, typename Function>
+void index_for(Index first, Index last, const Function& f);
+
+}  // namespace tsan_detail
+
+template <typename Index, typename Body>
+void parallel_for(const blocked_range<Index>& range, const Body& body) {
+  const char join = 0;
+  detail::d1::parallel_for(range, tsan_detail::PublishedBody<Body>(body, join));
+  tsan_detail::acquire(&join);
+}
+
+// The index form, parallel_for(first, last, f), through the one above: an
+// overload per index type, more specialized than TBB's template.
+template <typename F> void parallel_for(int first, int last, const F& f) { tsan_detail::index_for(first, last, f); }
+template <typename F> void parallel_for(long first, long last, const F& f) { tsan_detail::index_for(first, last, f); }
+template <typename F> void parallel_for(long long first, long long last, const F& f) { tsan_detail::index_for(first, last, f); }
+template <typename F> void parallel_for(unsigned first, unsigned last, const F& f) { tsan_detail::index_for(first, last, f); }
+template <typename F> void parallel_for(unsigned long first, unsigned long last, const F& f) { tsan_detail::index_for(first, last, f); }
+template <typename F> void parallel_for(unsigned long long first, unsigned long long last, const F& f) {
+  tsan_detail::index_for(first, last, f);
+}
+
+template <typename Index, typename Function>
+void tsan_detail::index_for(Index first, Index last, const Function& f) {
+  if (last <= first) return;
+  tbb::parallel_for(blocked_range<Index>(first, last), [&f](const blocked_range<Index>& part) {
+    for (Index i = part.begin(); i != part.end(); ++i) f(i);
   });
-  __tsan_acquire(&join);
 }
 
 }  // namespace v1
