@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include "kernels/random_stream.h"
 #include "mesh/slot_allocator.h"
@@ -37,14 +39,12 @@ std::vector<std::pair<double, int32_t>> bad_triangles(const CornerMesh& mesh, do
   const int32_t slots = mesh.face_slots();
   const int32_t blocks = (slots + kBlock - 1) / kBlock;
   std::vector<std::vector<std::pair<double, int32_t>>> found(static_cast<std::size_t>(blocks));
-  tbb::parallel_for(tbb::blocked_range<int32_t>(0, blocks, 1), [&](const tbb::blocked_range<int32_t>& range) {
-    for (int32_t b = range.begin(); b < range.end(); ++b) {
-      auto& out = found[static_cast<std::size_t>(b)];
-      for (int32_t t = b * kBlock; t < std::min(slots, (b + 1) * kBlock); ++t) {
-        if (!mesh.face_alive(t)) continue;
-        const double c = smallest_cosine(mesh, t);
-        if (c < cos_bad) out.emplace_back(c, t);
-      }
+  tbb::parallel_for(0, blocks, [&](int32_t b) {
+    auto& out = found[static_cast<std::size_t>(b)];
+    for (int32_t t = b * kBlock; t < std::min(slots, (b + 1) * kBlock); ++t) {
+      if (!mesh.face_alive(t)) continue;
+      const double c = smallest_cosine(mesh, t);
+      if (c < cos_bad) out.emplace_back(c, t);
     }
   });
   std::vector<std::pair<double, int32_t>> bad;
@@ -95,20 +95,15 @@ Remesher::Remesher(const FlatMesh& input, const RemeshOptions& options)
 }
 
 int64_t Remesher::count_bad() const {
-  // Per-block counts summed in order: the same with any thread count.
-  constexpr int32_t kBlock = 1 << 14;
   const double cos_bad = cos_degrees(bounds_.max_angle);
-  const int32_t slots = mesh_.face_slots();
-  std::vector<int64_t> counts(static_cast<std::size_t>((slots + kBlock - 1) / kBlock), 0);
-  tbb::parallel_for(tbb::blocked_range<int32_t>(0, static_cast<int32_t>(counts.size()), 1),
-                    [&](const tbb::blocked_range<int32_t>& range) {
-                      for (int32_t b = range.begin(); b < range.end(); ++b)
-                        for (int32_t t = b * kBlock; t < std::min(slots, (b + 1) * kBlock); ++t)
-                          counts[static_cast<std::size_t>(b)] += mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad;
-                    });
-  int64_t n = 0;
-  for (int64_t c : counts) n += c;
-  return n;
+  return tbb::parallel_reduce(
+      tbb::blocked_range<int32_t>(0, mesh_.face_slots(), 1 << 14), int64_t{0},
+      [&](const tbb::blocked_range<int32_t>& range, int64_t n) {
+        for (int32_t t = range.begin(); t < range.end(); ++t)
+          if (mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) ++n;
+        return n;
+      },
+      std::plus<int64_t>());
 }
 
 bool Remesher::out_of_time() const {
