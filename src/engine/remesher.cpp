@@ -3,12 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_reduce.h>
 
 #include "kernels/random_stream.h"
 #include "mesh/slot_allocator.h"
@@ -30,27 +28,6 @@ double smallest_cosine(const CornerMesh& mesh, int32_t t) {
     worst = std::min(worst, dot(u, v) / std::sqrt(norm2(u) * norm2(v)));
   }
   return worst;
-}
-// The bad triangles with their smallest cosine, worst first (ties by slot),
-// found in parallel over fixed blocks joined in block order, so the list is
-// the same with any thread count.
-std::vector<std::pair<double, int32_t>> bad_triangles(const CornerMesh& mesh, double cos_bad) {
-  constexpr int32_t kBlock = 1 << 14;
-  const int32_t slots = mesh.face_slots();
-  const int32_t blocks = (slots + kBlock - 1) / kBlock;
-  std::vector<std::vector<std::pair<double, int32_t>>> found(static_cast<std::size_t>(blocks));
-  tbb::parallel_for(0, blocks, [&](int32_t b) {
-    auto& out = found[static_cast<std::size_t>(b)];
-    for (int32_t t = b * kBlock; t < std::min(slots, (b + 1) * kBlock); ++t) {
-      if (!mesh.face_alive(t)) continue;
-      const double c = smallest_cosine(mesh, t);
-      if (c < cos_bad) out.emplace_back(c, t);
-    }
-  });
-  std::vector<std::pair<double, int32_t>> bad;
-  for (const auto& part : found) bad.insert(bad.end(), part.begin(), part.end());
-  std::sort(bad.begin(), bad.end());
-  return bad;
 }
 }  // namespace
 
@@ -95,15 +72,10 @@ Remesher::Remesher(const FlatMesh& input, const RemeshOptions& options)
 }
 
 int64_t Remesher::count_bad() const {
-  const double cos_bad = cos_degrees(bounds_.max_angle);
-  return tbb::parallel_reduce(
-      tbb::blocked_range<int32_t>(0, mesh_.face_slots(), 1 << 14), int64_t{0},
-      [&](const tbb::blocked_range<int32_t>& range, int64_t n) {
-        for (int32_t t = range.begin(); t < range.end(); ++t)
-          if (mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) ++n;
-        return n;
-      },
-      std::plus<int64_t>());
+  int64_t n = 0;
+  for (int32_t t = 0; t < mesh_.face_slots(); ++t)
+    if (mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_degrees(bounds_.max_angle)) ++n;
+  return n;
 }
 
 bool Remesher::out_of_time() const {
@@ -139,7 +111,13 @@ PassResult Remesher::run_pass_here(Operator op) {
   result.op = op;
   const double cos_bad = cos_degrees(bounds_.max_angle);
   // Worst first; ties by slot, so the order is the same on every run.
-  const std::vector<std::pair<double, int32_t>> bad = bad_triangles(mesh_, cos_bad);
+  std::vector<std::pair<double, int32_t>> bad;
+  for (int32_t t = 0; t < mesh_.face_slots(); ++t) {
+    if (!mesh_.face_alive(t)) continue;
+    double c = smallest_cosine(mesh_, t);
+    if (c < cos_bad) bad.emplace_back(c, t);
+  }
+  std::sort(bad.begin(), bad.end());
   result.obtuse_before = static_cast<int64_t>(bad.size());
 
   // More effort for the few survivors when rounds stop making progress.
