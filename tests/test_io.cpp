@@ -632,3 +632,16 @@ TEST_CASE("io: output path must differ from the input", "[io]") {
   write_mesh(dir.file("other.obj"), awkward_mesh());
   CHECK_NOTHROW(check_output_differs_from_input(input, dir.file("other.obj")));
 }
+
+TEST_CASE("io: an OFF line starting with the largest int64 is no overflow (fuzz regression)", "[io]") {
+  // Found by the fuzz smoke run under UBSan: telling a vertex line from a
+  // face line computed n + 1 for a first number n of 9223372036854775807.
+  // The fuzzer's input, byte for byte.
+  static const char kInput[] = " \x0a" " 0 040 M000\x00" "\x00" "\x00" "\x0a" "000000000000000000000000009223372036854775807 1 0\x0a" "0 0 1\x0a" "3 0 `\x00" "\x00" "";
+  const std::string off(kInput, sizeof kInput - 1);
+  try {
+    read_mesh_buffer(off.data(), off.size(), "overflow.off");
+  } catch (const InputError&) {
+  }
+  SUCCEED("read without undefined behaviour (the sanitizer jobs run this)");
+}

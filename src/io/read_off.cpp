@@ -73,7 +73,8 @@ bool reads_as_vertex(const char* p, const char* end) {
   TextCursor first(p, static_cast<std::size_t>(end - p));
   int64_t n = 0;
   if (first.parse_int(n) != TextCursor::Parse::ok || n < 0) return true;
-  return tokens != n + 1 && tokens != n + 4 && tokens != n + 5;
+  // (tokens - k, not n + k: n may be as large as int64 allows.)
+  return tokens - 1 != n && tokens - 4 != n && tokens - 5 != n;
 }
 
 }  // namespace
