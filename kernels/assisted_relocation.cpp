@@ -94,10 +94,8 @@ bool assist_vertex(OperatorContext& ctx, int32_t v, const std::vector<int32_t>& 
 bool assisted_relocation(OperatorContext& ctx, int32_t t, int tries_per_neighbour, RandomStream& rng) {
   CornerMesh& mesh = ctx.mesh;
   const double cos_bad = cos_degrees(ctx.bounds.max_angle);
-  const int32_t first = largest_angle_corner(mesh, t);
   std::vector<int32_t> watched;
-  for (int32_t corner : {first, CornerMesh::next(first), CornerMesh::prev(first)}) {
-    const int32_t v = mesh.V[corner];
+  for (const int32_t v : vertices_worst_first(mesh, t)) {
     if (mesh.is_boundary_vertex(v)) continue;
     faces_near_vertex(mesh, v, watched);
     if (assist_vertex(ctx, v, watched, bad_among(mesh, watched, cos_bad), tries_per_neighbour, rng)) return true;

@@ -105,12 +105,10 @@ bool flip_topology(CornerMesh& mesh, int32_t c, const AngleBounds& bounds, FlipR
 bool flip_then_relocate(OperatorContext& ctx, int32_t t, RandomStream& rng, int assist_tries) {
   CornerMesh& mesh = ctx.mesh;
   const double cos_bad = cos_degrees(ctx.bounds.max_angle);
-  const int32_t first = largest_angle_corner(mesh, t);
   std::vector<int32_t> watched;
-  for (int32_t corner : {first, CornerMesh::next(first), CornerMesh::prev(first)}) {
+  for (const int32_t v : vertices_worst_first(mesh, t)) {
     // A boundary vertex too: on a straight boundary a vertex with two
     // triangles needs both apex angles exactly right.
-    const int32_t v = mesh.V[corner];
     // Each edge of v's link, in the order of v's corners.
     std::vector<int32_t> corners;
     mesh.corners_around(v, corners);

@@ -38,6 +38,11 @@ int32_t largest_angle_corner(const CornerMesh& mesh, int32_t t) {
   return best;
 }
 
+std::array<int32_t, 3> vertices_worst_first(const CornerMesh& mesh, int32_t t) {
+  const int32_t c = largest_angle_corner(mesh, t);
+  return {mesh.V[c], mesh.V[CornerMesh::next(c)], mesh.V[CornerMesh::prev(c)]};
+}
+
 std::vector<std::array<int32_t, 2>> ejection_pairs(const CornerMesh& mesh, int32_t t, bool wide) {
   const int32_t c = largest_angle_corner(mesh, t);
   const int32_t a = mesh.V[c], b = mesh.V[CornerMesh::next(c)], d = mesh.V[CornerMesh::prev(c)];
@@ -86,12 +91,10 @@ bool repeller_inject(OperatorContext& ctx, int32_t t, const std::vector<int32_t>
 bool apply_operator(Operator op, OperatorContext& ctx, int32_t t, RandomStream& rng) {
   CornerMesh& mesh = ctx.mesh;
   switch (op) {
-    case Operator::Relocation: {
-      const int32_t c = largest_angle_corner(mesh, t);
-      for (int32_t corner : {c, CornerMesh::next(c), CornerMesh::prev(c)})
-        if (relocate_vertex(ctx, mesh.V[corner], ctx.mode, rng)) return true;
+    case Operator::Relocation:
+      for (int32_t v : vertices_worst_first(mesh, t))
+        if (relocate_vertex(ctx, v, ctx.mode, rng)) return true;
       return false;
-    }
     case Operator::Ejection:
       for (auto [u, v] : ejection_pairs(mesh, t, ctx.wide_voids))
         if (eject_edge(ctx, u, v, ctx.mode, rng)) return true;

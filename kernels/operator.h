@@ -103,5 +103,8 @@ bool assist_vertex(OperatorContext& ctx, int32_t v, const std::vector<int32_t>& 
                    int tries_per_neighbour, RandomStream& rng);
 // The triangle's corner with the largest angle.
 int32_t largest_angle_corner(const CornerMesh& mesh, int32_t t);
+// The triangle's vertices, the one at its largest angle first (the order
+// the operators and escapes try them in).
+std::array<int32_t, 3> vertices_worst_first(const CornerMesh& mesh, int32_t t);
 
 }  // namespace ninety
