@@ -23,8 +23,14 @@ void remesh_and_check(const std::string& path, const std::string& extension, uin
   options.seed = seed;
   options.quiet = true;
   Remesher remesher(input, options);
+  // The passes keep the bad set incrementally: it must match a full count.
+  int untracked = 0;
+  remesher.on_pass = [&](const PassResult& pass, const ScheduleState&) {
+    untracked += pass.obtuse_after != remesher.count_bad();
+  };
   FixedSchedule schedule;
   const RemeshReport report = remesher.run(schedule);
+  CHECK(untracked == 0);
   INFO(path << ": " << report.in.obtuse << " obtuse -> " << report.out.obtuse << " in " << report.passes
             << " passes (" << report.stop_reason << ")");
   CHECK(report.out.obtuse == 0);

@@ -21,8 +21,14 @@ void remesh_open(const FlatMesh& input, const char* what) {
   RemeshOptions options;
   options.quiet = true;
   Remesher remesher(input, options);
+  // The passes keep the bad set incrementally: it must match a full count.
+  int untracked = 0;
+  remesher.on_pass = [&](const PassResult& pass, const ScheduleState&) {
+    untracked += pass.obtuse_after != remesher.count_bad();
+  };
   FixedSchedule schedule;
   const RemeshReport report = remesher.run(schedule);
+  CHECK(untracked == 0);
   INFO(what << ": " << report.in.obtuse << " obtuse of " << report.in.faces << " -> " << report.out.obtuse << " in "
             << report.passes << " passes");
   CHECK(report.out.obtuse == 0);

@@ -34,6 +34,11 @@ std::string PassChecker::check(const Remesher& remesher) {
                   static_cast<long long>(obtuse));
     return line;
   }
+  if (remesher.tracked_bad() != obtuse) {
+    std::snprintf(line, sizeof line, "the passes track %lld obtuse triangles, a full count finds %lld",
+                  static_cast<long long>(remesher.tracked_bad()), static_cast<long long>(obtuse));
+    return line;
+  }
   last_obtuse_ = obtuse;
   const double tolerance = 1e-9 * remesher.surface().bbox_diagonal();
   for (int32_t v = 0; v < mesh.vertex_slots(); ++v) {

@@ -68,6 +68,9 @@ Remesher::Remesher(const FlatMesh& input, const RemeshOptions& options)
   report_.min_angle_bound = bounds_.min_angle;
   report_.max_angle_bound = bounds_.max_angle;
   state_.obtuse = state_.obtuse_initial = report_.in.obtuse;
+  const double cos_bad = cos_degrees(bounds_.max_angle);
+  for (int32_t t = 0; t < mesh_.face_slots(); ++t)
+    if (mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) bad_faces_.push_back(t);
   state_.vertices = report_.in.vertices;
 }
 
@@ -76,6 +79,34 @@ int64_t Remesher::count_bad() const {
   for (int32_t t = 0; t < mesh_.face_slots(); ++t)
     if (mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_degrees(bounds_.max_angle)) ++n;
   return n;
+}
+
+void Remesher::refresh_bad_faces() {
+  // Only a triangle with a moved vertex, or a new one, can have changed
+  // status: those are the triangles around the touched vertices.
+  const double cos_bad = cos_degrees(bounds_.max_angle);
+  if (face_seen_.size() < static_cast<std::size_t>(mesh_.face_slots())) face_seen_.resize(mesh_.face_slots(), 0);
+  std::vector<int32_t> candidates;
+  candidates.reserve(bad_faces_.size() + touched_.size());
+  auto consider = [&](int32_t t) {
+    if (face_seen_[t]) return;
+    face_seen_[t] = 1;
+    candidates.push_back(t);
+  };
+  for (int32_t t : bad_faces_) consider(t);
+  std::vector<int32_t> corners;
+  for (int32_t v : touched_) {
+    if (v >= mesh_.vertex_slots() || !mesh_.vertex_alive(v)) continue;
+    mesh_.corners_around(v, corners);
+    for (int32_t c : corners) consider(CornerMesh::face_of(c));
+  }
+  touched_.clear();
+  bad_faces_.clear();
+  for (int32_t t : candidates) {
+    face_seen_[t] = 0;
+    if (mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) bad_faces_.push_back(t);
+  }
+  std::sort(bad_faces_.begin(), bad_faces_.end());
 }
 
 bool Remesher::out_of_time() const {
@@ -110,15 +141,19 @@ PassResult Remesher::run_pass_here(Operator op) {
   PassResult result;
   result.op = op;
   const double cos_bad = cos_degrees(bounds_.max_angle);
-  // Worst first; ties by slot, so the order is the same on every run.
+  // Worst first; ties by slot, so the order is the same on every run. The
+  // bad set is kept between passes (see refresh_bad_faces), so a pass costs
+  // what its candidates cost, not a scan of the whole mesh.
   std::vector<std::pair<double, int32_t>> bad;
-  for (int32_t t = 0; t < mesh_.face_slots(); ++t) {
+  bad.reserve(bad_faces_.size());
+  for (int32_t t : bad_faces_) {
     if (!mesh_.face_alive(t)) continue;
-    double c = smallest_cosine(mesh_, t);
+    const double c = smallest_cosine(mesh_, t);
     if (c < cos_bad) bad.emplace_back(c, t);
   }
   std::sort(bad.begin(), bad.end());
   result.obtuse_before = static_cast<int64_t>(bad.size());
+  touched_.clear();
 
   // More effort for the few survivors when rounds stop making progress.
   SamplerOptions sampler = options_.sampler;
@@ -166,7 +201,7 @@ PassResult Remesher::run_pass_here(Operator op) {
   for (const auto& entry : bad) pending.push_back(entry.second);
   std::vector<int32_t> chunk, later, members;
   struct Outcome {
-    uint8_t ok = 0, edited = 0;
+    uint8_t ok = 0, edited = 0, changed = 0;
     int64_t darts = 0;
     std::vector<int32_t> spare_faces, spare_vertices;
     int32_t face_change = 0, vertex_change = 0;
@@ -251,12 +286,17 @@ PassResult Remesher::run_pass_here(Operator op) {
             ctx.mode = AcceptMode::Strict;
             ok = assisted_relocation(ctx, t, options_.assisted_tries, rng);
           }
+          bool shaken = false;
           if (!ok && shake && mesh_.face_alive(t)) {
+            shaken = true;
             shake_neighbourhood(ctx, t, shake_rings, rng);
             ok = mesh_.face_alive(t) && smallest_cosine(mesh_, t) >= cos_bad;
           }
           o.ok = ok;
           o.edited = slots.edited();
+          // A failed move leaves the mesh bit-identical; shaking may move
+          // vertices and still leave the triangle bad.
+          o.changed = ok || o.edited || shaken;
           o.darts = ctx.darts + 1;  // +1 marks an attempt
           o.spare_faces = slots.spare_faces();
           o.spare_vertices = slots.spare_vertices();
@@ -280,11 +320,12 @@ PassResult Remesher::run_pass_here(Operator op) {
         mesh_.add_live(o.face_change, o.vertex_change);
         for (int32_t f : o.spare_faces) mesh_.return_dead_face(f);
         for (int32_t v : o.spare_vertices) mesh_.return_dead_vertex(v);
-        if (o.edited) {
-          const std::size_t i = static_cast<std::size_t>(members[j]);
+        const std::size_t i = static_cast<std::size_t>(members[j]);
+        if (o.edited)
           for (const int32_t* v = coloring_.patch_begin(i); v != coloring_.patch_end(i); ++v)
             dirty_[*v] = dirty_generation_;
-        }
+        // The patch holds every vertex the operator may have written.
+        if (o.changed) touched_.insert(touched_.end(), coloring_.patch_begin(i), coloring_.patch_end(i));
       }
     }
     // Deferred and uncolored candidates go first next time, in their order.
@@ -293,7 +334,8 @@ PassResult Remesher::run_pass_here(Operator op) {
     later.insert(later.end(), pending.begin() + static_cast<std::ptrdiff_t>(next), pending.end());
     pending.swap(later);
   }
-  result.obtuse_after = count_bad();
+  refresh_bad_faces();
+  result.obtuse_after = static_cast<int64_t>(bad_faces_.size());
   auto& total = state_.counters[static_cast<int>(op)];
   total.attempts += result.counters.attempts;
   total.successes += result.counters.successes;

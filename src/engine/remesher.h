@@ -48,12 +48,17 @@ class Remesher {
   const SurfaceIndex& surface() const { return *surface_; }
   const AngleBounds& bounds() const { return bounds_; }
   FlatMesh result() const { return mesh_.to_flat(); }
+  // A full scan; the passes keep the bad set instead (bad_faces_).
   int64_t count_bad() const;
+  // The bad triangles as the passes track them (equal to count_bad()).
+  int64_t tracked_bad() const { return static_cast<int64_t>(bad_faces_.size()); }
   ScheduleState& state() { return state_; }
 
  private:
   bool out_of_time() const;
   PassResult run_pass_here(Operator op);
+  // bad_faces_ after a pass: the old set and the faces around touched_.
+  void refresh_bad_faces();
   RemeshReport run_here(Schedule& schedule);
 
   RemeshOptions options_;
@@ -68,6 +73,9 @@ class Remesher {
   PatchColoring coloring_;
   std::vector<uint32_t> dirty_;  // vertex slots touched by this coloring's edits
   uint32_t dirty_generation_ = 0;
+  std::vector<int32_t> bad_faces_;  // every bad triangle, by slot
+  std::vector<int32_t> touched_;    // vertices this pass may have moved
+  std::vector<uint8_t> face_seen_;  // scratch of refresh_bad_faces
   std::unique_ptr<tbb::global_control> parallelism_;
   std::unique_ptr<tbb::task_arena> arena_;
 };
