@@ -23,6 +23,8 @@ struct RemeshOptions {
   int stuck_rounds_before_relaxing = 2;  // rounds without progress before partial-improvement mode
   int stuck_rounds_before_shaking = 4;   // then assisted relocations and random non-worsening moves around survivors
   int assisted_tries = 6;  // moves tried per neighbour in an assisted relocation
+  int sweeps_per_pass = 4;  // a pass retries what its own edits touched, at most this many sweeps in all
+  double sweep_success_share = 0.1;  // ... while a sweep fixes at least this share of its attempts
   double vertex_budget = 0.04;  // ejections stop below (1 - b), injections above (1 + b) times the input's vertices
 };
 

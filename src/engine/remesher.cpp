@@ -81,32 +81,36 @@ int64_t Remesher::count_bad() const {
   return n;
 }
 
-void Remesher::refresh_bad_faces() {
+void Remesher::refresh_bad_faces(std::vector<int32_t>* touched_bad) {
   // Only a triangle with a moved vertex, or a new one, can have changed
   // status: those are the triangles around the touched vertices.
   const double cos_bad = cos_degrees(bounds_.max_angle);
   if (face_seen_.size() < static_cast<std::size_t>(mesh_.face_slots())) face_seen_.resize(mesh_.face_slots(), 0);
+  constexpr uint8_t kCandidate = 1, kTouched = 2;
   std::vector<int32_t> candidates;
   candidates.reserve(bad_faces_.size() + touched_.size());
-  auto consider = [&](int32_t t) {
-    if (face_seen_[t]) return;
-    face_seen_[t] = 1;
-    candidates.push_back(t);
+  auto consider = [&](int32_t t, uint8_t flag) {
+    if (!face_seen_[t]) candidates.push_back(t);
+    face_seen_[t] |= kCandidate | flag;
   };
-  for (int32_t t : bad_faces_) consider(t);
   std::vector<int32_t> corners;
   for (int32_t v : touched_) {
     if (v >= mesh_.vertex_slots() || !mesh_.vertex_alive(v)) continue;
     mesh_.corners_around(v, corners);
-    for (int32_t c : corners) consider(CornerMesh::face_of(c));
+    for (int32_t c : corners) consider(CornerMesh::face_of(c), kTouched);
   }
+  for (int32_t t : bad_faces_) consider(t, 0);
   touched_.clear();
   bad_faces_.clear();
+  if (touched_bad) touched_bad->clear();
+  std::sort(candidates.begin(), candidates.end());
   for (int32_t t : candidates) {
+    const uint8_t flags = face_seen_[t];
     face_seen_[t] = 0;
-    if (mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) bad_faces_.push_back(t);
+    if (!mesh_.face_alive(t) || smallest_cosine(mesh_, t) >= cos_bad) continue;
+    bad_faces_.push_back(t);
+    if (touched_bad && (flags & kTouched)) touched_bad->push_back(t);
   }
-  std::sort(bad_faces_.begin(), bad_faces_.end());
 }
 
 bool Remesher::out_of_time() const {
@@ -209,132 +213,153 @@ PassResult Remesher::run_pass_here(Operator op) {
   std::vector<Outcome> outcomes;
   if (dirty_.size() < static_cast<std::size_t>(mesh_.vertex_slots())) dirty_.resize(mesh_.vertex_slots(), 0);
   bool budget_spent = false;
-  while (!pending.empty() && !budget_spent) {
-    if (out_of_time() || (should_stop && should_stop())) {
-      stopped_ = true;
-      break;
-    }
-    // The next chunk, in priority order, of candidates that are still bad.
-    chunk.clear();
-    later.clear();
-    std::size_t next = 0;
-    for (; next < pending.size() && chunk.size() < kChunk; ++next) {
-      const int32_t t = pending[next];
-      if (mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) chunk.push_back(t);
-    }
-    if (chunk.empty()) break;
-    coloring_.build(mesh_, chunk, rings);
-    std::vector<uint8_t> deferred(chunk.size(), 0);
-    if (++dirty_generation_ == 0) {
-      std::fill(dirty_.begin(), dirty_.end(), 0);
-      dirty_generation_ = 1;
-    }
-    for (int32_t color = 0; color < coloring_.colors() && !budget_spent; ++color) {
+  // A pass sweeps its candidates, then sweeps again over the bad triangles
+  // its own edits touched (their neighbourhoods changed, so the operator may
+  // now succeed there), while a sweep still fixes a good share of what it
+  // tries: a cheap operator finishes what it can before the next one runs.
+  for (int sweep = 0;; ++sweep) {
+    const uint64_t sweep_key = pass_key + (static_cast<uint64_t>(sweep) << 32);
+    const OperatorCounters at_start = result.counters;
+    while (!pending.empty() && !budget_spent) {
       if (out_of_time() || (should_stop && should_stop())) {
         stopped_ = true;
         break;
       }
-      members.clear();
-      for (std::size_t i = 0; i < chunk.size(); ++i) {
-        if (coloring_.color(i) != color) continue;
-        bool touched = false;
-        for (const int32_t* v = coloring_.patch_begin(i); v != coloring_.patch_end(i); ++v)
-          touched = touched || (static_cast<std::size_t>(*v) < dirty_.size() && dirty_[*v] == dirty_generation_);
-        if (touched)
-          deferred[i] = 1;
-        else
-          members.push_back(static_cast<int32_t>(i));
+      // The next chunk, in priority order, of candidates that are still bad.
+      chunk.clear();
+      later.clear();
+      std::size_t next = 0;
+      for (; next < pending.size() && chunk.size() < kChunk; ++next) {
+        const int32_t t = pending[next];
+        if (mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) chunk.push_back(t);
       }
-      const int64_t allowed = budget();
-      if (allowed <= 0) {
-        budget_spent = true;
-        break;
+      if (chunk.empty()) break;
+      coloring_.build(mesh_, chunk, rings);
+      std::vector<uint8_t> deferred(chunk.size(), 0);
+      if (++dirty_generation_ == 0) {
+        std::fill(dirty_.begin(), dirty_.end(), 0);
+        dirty_generation_ = 1;
       }
-      if (static_cast<int64_t>(members.size()) > allowed) {
-        members.resize(static_cast<std::size_t>(allowed));
-        budget_spent = true;
-      }
-      // Each patch gets its own slots: at most two more triangles and one
-      // more vertex than it frees.
-      const int32_t n = static_cast<int32_t>(members.size());
-      const std::vector<int32_t> face_slots = mesh_.take_dead_faces(2 * n);
-      const std::vector<int32_t> vertex_slots = mesh_.take_dead_vertices(n);
-      if (boundary_.segment_of_vertex.size() < static_cast<std::size_t>(mesh_.vertex_slots()))
-        boundary_.segment_of_vertex.resize(static_cast<std::size_t>(mesh_.vertex_slots()), -1);
-      outcomes.assign(members.size(), Outcome{});
-      tbb::parallel_for(tbb::blocked_range<int32_t>(0, n, 1), [&](const tbb::blocked_range<int32_t>& range) {
-        for (int32_t j = range.begin(); j < range.end(); ++j) {
-          const int32_t t = chunk[members[j]];
-          Outcome& o = outcomes[j];
-          if (!mesh_.face_alive(t) || smallest_cosine(mesh_, t) >= cos_bad) continue;
-          // A time limit is honoured inside a class too (a huge mesh's class
-          // can take long); the patches skipped are simply not attempted.
-          if (out_of_time()) continue;
-          SlotAllocator slots(mesh_, {face_slots[2 * j], face_slots[2 * j + 1]}, {vertex_slots[j]});
-          OperatorContext ctx{mesh_, *surface_, boundary_, bounds, sampler, AcceptMode::Strict, wide, 0, &slots};
-          RandomStream rng(options_.seed, pass_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op));
-          bool ok = apply_operator(op, ctx, t, rng);
-          if (!ok && flip && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad)
-            ok = flip_then_relocate(ctx, t, rng, shake ? options_.assisted_tries : 0);
-          if (!ok && relax && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) {
-            ctx.mode = AcceptMode::Improving;
-            ok = apply_operator(op, ctx, t, rng);
-          }
-          // Still stuck after several fruitless rounds: change the
-          // neighbourhood without making anything worse.
-          if (!ok && shake && mesh_.face_alive(t)) {
-            ctx.mode = AcceptMode::Strict;
-            ok = assisted_relocation(ctx, t, options_.assisted_tries, rng);
-          }
-          bool shaken = false;
-          if (!ok && shake && mesh_.face_alive(t)) {
-            shaken = true;
-            shake_neighbourhood(ctx, t, shake_rings, rng);
-            ok = mesh_.face_alive(t) && smallest_cosine(mesh_, t) >= cos_bad;
-          }
-          o.ok = ok;
-          o.edited = slots.edited();
-          // A failed move leaves the mesh bit-identical; shaking may move
-          // vertices and still leave the triangle bad.
-          o.changed = ok || o.edited || shaken;
-          o.darts = ctx.darts + 1;  // +1 marks an attempt
-          o.spare_faces = slots.spare_faces();
-          o.spare_vertices = slots.spare_vertices();
-          o.face_change = slots.face_change();
-          o.vertex_change = slots.vertex_change();
+      for (int32_t color = 0; color < coloring_.colors() && !budget_spent; ++color) {
+        if (out_of_time() || (should_stop && should_stop())) {
+          stopped_ = true;
+          break;
         }
-      });
-      // Settle in patch order, so the free lists are the same with any thread count.
-      if (dirty_.size() < static_cast<std::size_t>(mesh_.vertex_slots())) dirty_.resize(mesh_.vertex_slots(), 0);
-      for (int32_t j = 0; j < n; ++j) {
-        Outcome& o = outcomes[j];
-        if (o.darts == 0) {  // no longer bad when its class came
-          mesh_.return_dead_face(face_slots[2 * j]);
-          mesh_.return_dead_face(face_slots[2 * j + 1]);
-          mesh_.return_dead_vertex(vertex_slots[j]);
-          continue;
-        }
-        ++result.counters.attempts;
-        result.counters.successes += o.ok;
-        report_.darts += o.darts - 1;
-        mesh_.add_live(o.face_change, o.vertex_change);
-        for (int32_t f : o.spare_faces) mesh_.return_dead_face(f);
-        for (int32_t v : o.spare_vertices) mesh_.return_dead_vertex(v);
-        const std::size_t i = static_cast<std::size_t>(members[j]);
-        if (o.edited)
+        members.clear();
+        for (std::size_t i = 0; i < chunk.size(); ++i) {
+          if (coloring_.color(i) != color) continue;
+          bool touched = false;
           for (const int32_t* v = coloring_.patch_begin(i); v != coloring_.patch_end(i); ++v)
-            dirty_[*v] = dirty_generation_;
-        // The patch holds every vertex the operator may have written.
-        if (o.changed) touched_.insert(touched_.end(), coloring_.patch_begin(i), coloring_.patch_end(i));
+            touched = touched || (static_cast<std::size_t>(*v) < dirty_.size() && dirty_[*v] == dirty_generation_);
+          if (touched)
+            deferred[i] = 1;
+          else
+            members.push_back(static_cast<int32_t>(i));
+        }
+        const int64_t allowed = budget();
+        if (allowed <= 0) {
+          budget_spent = true;
+          break;
+        }
+        if (static_cast<int64_t>(members.size()) > allowed) {
+          members.resize(static_cast<std::size_t>(allowed));
+          budget_spent = true;
+        }
+        // Each patch gets its own slots: at most two more triangles and one
+        // more vertex than it frees.
+        const int32_t n = static_cast<int32_t>(members.size());
+        const std::vector<int32_t> face_slots = mesh_.take_dead_faces(2 * n);
+        const std::vector<int32_t> vertex_slots = mesh_.take_dead_vertices(n);
+        if (boundary_.segment_of_vertex.size() < static_cast<std::size_t>(mesh_.vertex_slots()))
+          boundary_.segment_of_vertex.resize(static_cast<std::size_t>(mesh_.vertex_slots()), -1);
+        outcomes.assign(members.size(), Outcome{});
+        tbb::parallel_for(tbb::blocked_range<int32_t>(0, n, 1), [&](const tbb::blocked_range<int32_t>& range) {
+          for (int32_t j = range.begin(); j < range.end(); ++j) {
+            const int32_t t = chunk[members[j]];
+            Outcome& o = outcomes[j];
+            if (!mesh_.face_alive(t) || smallest_cosine(mesh_, t) >= cos_bad) continue;
+            // A time limit is honoured inside a class too (a huge mesh's class
+            // can take long); the patches skipped are simply not attempted.
+            if (out_of_time()) continue;
+            SlotAllocator slots(mesh_, {face_slots[2 * j], face_slots[2 * j + 1]}, {vertex_slots[j]});
+            OperatorContext ctx{mesh_, *surface_, boundary_, bounds, sampler, AcceptMode::Strict, wide, 0, &slots};
+            RandomStream rng(options_.seed, sweep_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op));
+            bool ok = apply_operator(op, ctx, t, rng);
+            if (!ok && flip && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad)
+              ok = flip_then_relocate(ctx, t, rng, shake ? options_.assisted_tries : 0);
+            if (!ok && relax && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) {
+              ctx.mode = AcceptMode::Improving;
+              ok = apply_operator(op, ctx, t, rng);
+            }
+            // Still stuck after several fruitless rounds: change the
+            // neighbourhood without making anything worse.
+            if (!ok && shake && mesh_.face_alive(t)) {
+              ctx.mode = AcceptMode::Strict;
+              ok = assisted_relocation(ctx, t, options_.assisted_tries, rng);
+            }
+            bool shaken = false;
+            if (!ok && shake && mesh_.face_alive(t)) {
+              shaken = true;
+              shake_neighbourhood(ctx, t, shake_rings, rng);
+              ok = mesh_.face_alive(t) && smallest_cosine(mesh_, t) >= cos_bad;
+            }
+            o.ok = ok;
+            o.edited = slots.edited();
+            // A failed move leaves the mesh bit-identical; shaking may move
+            // vertices and still leave the triangle bad.
+            o.changed = ok || o.edited || shaken;
+            o.darts = ctx.darts + 1;  // +1 marks an attempt
+            o.spare_faces = slots.spare_faces();
+            o.spare_vertices = slots.spare_vertices();
+            o.face_change = slots.face_change();
+            o.vertex_change = slots.vertex_change();
+          }
+        });
+        // Settle in patch order, so the free lists are the same with any thread count.
+        if (dirty_.size() < static_cast<std::size_t>(mesh_.vertex_slots())) dirty_.resize(mesh_.vertex_slots(), 0);
+        for (int32_t j = 0; j < n; ++j) {
+          Outcome& o = outcomes[j];
+          if (o.darts == 0) {  // no longer bad when its class came
+            mesh_.return_dead_face(face_slots[2 * j]);
+            mesh_.return_dead_face(face_slots[2 * j + 1]);
+            mesh_.return_dead_vertex(vertex_slots[j]);
+            continue;
+          }
+          ++result.counters.attempts;
+          result.counters.successes += o.ok;
+          report_.darts += o.darts - 1;
+          mesh_.add_live(o.face_change, o.vertex_change);
+          for (int32_t f : o.spare_faces) mesh_.return_dead_face(f);
+          for (int32_t v : o.spare_vertices) mesh_.return_dead_vertex(v);
+          const std::size_t i = static_cast<std::size_t>(members[j]);
+          if (o.edited)
+            for (const int32_t* v = coloring_.patch_begin(i); v != coloring_.patch_end(i); ++v)
+              dirty_[*v] = dirty_generation_;
+          // The patch holds every vertex the operator may have written.
+          if (o.changed) touched_.insert(touched_.end(), coloring_.patch_begin(i), coloring_.patch_end(i));
+        }
       }
+      // Deferred and uncolored candidates go first next time, in their order.
+      for (std::size_t i = 0; i < chunk.size(); ++i)
+        if (deferred[i] || coloring_.color(i) < 0) later.push_back(chunk[i]);
+      later.insert(later.end(), pending.begin() + static_cast<std::ptrdiff_t>(next), pending.end());
+      pending.swap(later);
     }
-    // Deferred and uncolored candidates go first next time, in their order.
-    for (std::size_t i = 0; i < chunk.size(); ++i)
-      if (deferred[i] || coloring_.color(i) < 0) later.push_back(chunk[i]);
-    later.insert(later.end(), pending.begin() + static_cast<std::ptrdiff_t>(next), pending.end());
-    pending.swap(later);
+    const int64_t tried = result.counters.attempts - at_start.attempts;
+    const int64_t fixed = result.counters.successes - at_start.successes;
+    const bool again = !stopped_ && !budget_spent && sweep + 1 < options_.sweeps_per_pass && fixed > 0 &&
+                       static_cast<double>(fixed) >= options_.sweep_success_share * static_cast<double>(tried);
+    std::vector<int32_t> retry;
+    refresh_bad_faces(again ? &retry : nullptr);
+    if (retry.empty()) break;
+    // Worst first again, ties by slot.
+    std::vector<std::pair<double, int32_t>> order;
+    order.reserve(retry.size());
+    for (int32_t t : retry) order.emplace_back(smallest_cosine(mesh_, t), t);
+    std::sort(order.begin(), order.end());
+    pending.clear();
+    for (const auto& entry : order) pending.push_back(entry.second);
   }
-  refresh_bad_faces();
   result.obtuse_after = static_cast<int64_t>(bad_faces_.size());
   auto& total = state_.counters[static_cast<int>(op)];
   total.attempts += result.counters.attempts;

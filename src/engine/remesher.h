@@ -57,8 +57,9 @@ class Remesher {
  private:
   bool out_of_time() const;
   PassResult run_pass_here(Operator op);
-  // bad_faces_ after a pass: the old set and the faces around touched_.
-  void refresh_bad_faces();
+  // bad_faces_ after a sweep: the old set and the faces around touched_;
+  // `touched_bad` (when given) gets the bad ones among the latter.
+  void refresh_bad_faces(std::vector<int32_t>* touched_bad = nullptr);
   RemeshReport run_here(Schedule& schedule);
 
   RemeshOptions options_;
