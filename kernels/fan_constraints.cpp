@@ -42,32 +42,27 @@ FanConstraints::FanConstraints(const CornerMesh& mesh, const VoidRegion& region,
                                AcceptMode mode)
     : bounds_(bounds), mode_(mode) {
   m_ = region.edges();
-  const auto n = static_cast<std::size_t>(m_);
-  a_.resize(n);
-  b_.resize(n);
-  e_.resize(n);
-  inner_.resize(n);
-  outer_.resize(n);
-  elen_.resize(n);
-  has_outer_.resize(n);
-  old_crease_cos_.resize(n);
+  edges_.resize(static_cast<std::size_t>(m_));
   Vec3 sum;
   for (int32_t i = 0; i < m_; ++i) {
-    a_[i] = position(mesh, region.ring[i]);
-    b_[i] = position(mesh, region.ring[region.ring_next(i)]);
-    e_[i] = b_[i] - a_[i];
-    elen_[i] = norm(e_[i]);
-    inner_[i] = region.inner_normal[i];
-    has_outer_[i] = region.outside[i] >= 0;
-    outer_[i] = has_outer_[i] ? face_normal(mesh, CornerMesh::face_of(region.outside[i])) : Vec3{};
-    old_crease_cos_[i] = has_outer_[i] ? dot(inner_[i], outer_[i]) : 1.0;
-    mean_normal_ = mean_normal_ + inner_[i];
+    RingEdge& g = edges_[i];
+    g.a = position(mesh, region.ring[i]);
+    g.b = position(mesh, region.ring[region.ring_next(i)]);
+    g.e = g.b - g.a;
+    g.len = norm(g.e);
+    g.inner = region.inner_normal[i];
+    g.has_outer = region.outside[i] >= 0;
+    g.outer = g.has_outer ? face_normal(mesh, CornerMesh::face_of(region.outside[i])) : Vec3{};
+    g.old_crease_cos = g.has_outer ? dot(g.inner, g.outer) : 1.0;
+    mean_normal_ = mean_normal_ + g.inner;
   }
   for (int32_t v : region.ring) sum = sum + position(mesh, v);
   center_ = (1.0 / static_cast<double>(region.ring.size())) * sum;
   for (int32_t v : region.ring) radius_ = std::max(radius_, norm(position(mesh, v) - center_));
   mean_normal_ = normalized(mean_normal_);
 
+  // What the removed triangles were like matters only to the relaxed modes.
+  if (mode_ == AcceptMode::Strict) return;
   for (int32_t t : region.faces) {
     Vec3 p[3];
     for (int k = 0; k < 3; ++k) p[k] = position(mesh, mesh.V[3 * t + k]);
@@ -84,23 +79,24 @@ double FanConstraints::score(Vec3 p) const {
   const double cmax = bounds_.cos_max, cmin = bounds_.cos_min;
   double worst_cos = -1.0;  // the largest cosine = the smallest angle
   for (int32_t i = 0; i < m_; ++i) {
-    const Vec3 u = a_[i] - p, w = b_[i] - p;
-    const double lu = std::sqrt(norm2(u)), lw = std::sqrt(norm2(w)), le = elen_[i];
+    const RingEdge& g = edges_[i];
+    const Vec3 u = g.a - p, w = g.b - p;
+    const double lu = std::sqrt(norm2(u)), lw = std::sqrt(norm2(w)), le = g.len;
     if (lu == 0 || lw == 0) return kReject;
     // Apex at p: the diametral sphere test, generalised by the cosine bound.
     const double c_apex = dot(u, w) / (lu * lw);
     // Base at a: between e and -u; at b: between -e and w.
-    const double c_a = -dot(e_[i], u) / (le * lu);
-    const double c_b = dot(e_[i], w) / (le * lw);
+    const double c_a = -dot(g.e, u) / (le * lu);
+    const double c_b = dot(g.e, w) / (le * lw);
     if (c_apex < cmax || c_a < cmax || c_b < cmax) return kReject;
     const double c_small = std::max({c_apex, c_a, c_b});
     if (c_small > cmin) return kReject;
     // Orientation and smoothness.
-    const Vec3 nrm = cross(e_[i], p - a_[i]);
+    const Vec3 nrm = cross(g.e, p - g.a);
     const double ln = norm(nrm);
     if (ln == 0) return kReject;
-    if (dot(nrm, inner_[i]) < bounds_.cos_fold * ln) return kReject;
-    if (has_outer_[i] && dot(nrm, outer_[i]) < std::min(old_crease_cos_[i], bounds_.cos_crease) * ln) return kReject;
+    if (dot(nrm, g.inner) < bounds_.cos_fold * ln) return kReject;
+    if (g.has_outer && dot(nrm, g.outer) < std::min(g.old_crease_cos, bounds_.cos_crease) * ln) return kReject;
     worst_cos = std::max(worst_cos, c_small);
   }
   return -worst_cos;
@@ -111,12 +107,13 @@ double FanConstraints::score_relaxed(Vec3 p) const {
   int32_t obtuse = 0;
   double worst_cos = -1.0, largest_angle_cos = 1.0;
   for (int32_t i = 0; i < m_; ++i) {
-    const Vec3 nrm = cross(e_[i], p - a_[i]);
+    const RingEdge& g = edges_[i];
+    const Vec3 nrm = cross(g.e, p - g.a);
     const double ln = norm(nrm);
     if (ln == 0) return kReject;
-    if (dot(nrm, inner_[i]) < bounds_.cos_fold * ln) return kReject;
-    if (has_outer_[i] && dot(nrm, outer_[i]) < std::min(old_crease_cos_[i], bounds_.cos_crease) * ln) return kReject;
-    const Vec3 pts[3] = {a_[i], b_[i], p};
+    if (dot(nrm, g.inner) < bounds_.cos_fold * ln) return kReject;
+    if (g.has_outer && dot(nrm, g.outer) < std::min(g.old_crease_cos, bounds_.cos_crease) * ln) return kReject;
+    const Vec3 pts[3] = {g.a, g.b, p};
     double cosines[3];
     for (int k = 0; k < 3; ++k) {
       Vec3 u = pts[(k + 1) % 3] - pts[k], v = pts[(k + 2) % 3] - pts[k];
@@ -140,11 +137,12 @@ double FanConstraints::score_relaxed(Vec3 p) const {
 bool FanConstraints::excludes_triangle(Vec3 q0, Vec3 q1, Vec3 q2) const {
   const Vec3 q[3] = {q0, q1, q2};
   for (int32_t i = 0; i < m_; ++i) {
+    const RingEdge& g = edges_[i];
     bool in_ball = true, behind_a = true, behind_b = true;
     for (const Vec3& p : q) {
-      in_ball = in_ball && dot(a_[i] - p, b_[i] - p) < 0;
-      behind_a = behind_a && dot(p - a_[i], e_[i]) < 0;
-      behind_b = behind_b && dot(p - b_[i], e_[i]) > 0;
+      in_ball = in_ball && dot(g.a - p, g.b - p) < 0;
+      behind_a = behind_a && dot(p - g.a, g.e) < 0;
+      behind_b = behind_b && dot(p - g.b, g.e) > 0;
     }
     if (in_ball || behind_a || behind_b) return true;
   }
@@ -155,9 +153,10 @@ uint64_t FanConstraints::exclusion_mask(Vec3 p) const {
   uint64_t mask = 0;
   const int32_t n = std::min(m_, 21);
   for (int32_t i = 0; i < n; ++i) {
-    const uint64_t in_ball = dot(a_[i] - p, b_[i] - p) < 0;
-    const uint64_t behind_a = dot(p - a_[i], e_[i]) < 0;
-    const uint64_t behind_b = dot(p - b_[i], e_[i]) > 0;
+    const RingEdge& g = edges_[i];
+    const uint64_t in_ball = dot(g.a - p, g.b - p) < 0;
+    const uint64_t behind_a = dot(p - g.a, g.e) < 0;
+    const uint64_t behind_b = dot(p - g.b, g.e) > 0;
     mask |= (in_ball | behind_a << 1 | behind_b << 2) << (3 * i);
   }
   return mask;

@@ -67,7 +67,7 @@ class FanConstraints {
   Vec3 center() const { return center_; }  // centroid of the ring
   double radius() const { return radius_; }  // ring's distance from its centroid
   Vec3 mean_normal() const { return mean_normal_; }
-  int32_t old_obtuse() const { return old_obtuse_; }
+  int32_t old_obtuse() const { return old_obtuse_; }  // counted in the relaxed modes only
 
  private:
   double score_relaxed(Vec3 p) const;
@@ -75,10 +75,14 @@ class FanConstraints {
   AngleBounds bounds_;
   AcceptMode mode_;
   int32_t m_ = 0;
-  std::vector<Vec3> a_, b_, e_, inner_, outer_;
-  std::vector<double> elen_;
-  std::vector<uint8_t> has_outer_;
-  std::vector<double> old_crease_cos_;
+  // Ring edge i runs a -> b (e = b - a); inner is the removed triangle's
+  // normal on it, outer the normal of the triangle outside (if any).
+  struct RingEdge {
+    Vec3 a, b, e, inner, outer;
+    double len = 0, old_crease_cos = 1;
+    bool has_outer = false;
+  };
+  std::vector<RingEdge> edges_;  // one allocation per void
   Vec3 center_, mean_normal_;
   double radius_ = 0;
   int32_t old_obtuse_ = 0;
