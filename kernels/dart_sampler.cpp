@@ -31,7 +31,7 @@ Vec3 mid(Vec3 a, Vec3 b) { return 0.5 * (a + b); }
 }  // namespace
 
 SampleResult throw_darts(const SampleDomain& domain, const std::vector<Vec3>& seeds, const SamplerOptions& options,
-                         RandomStream& rng, const ScoreFunction& score, const ExclusionMask& exclusion) {
+                         RandomStream& rng, const ScoreFunction& score, const PruneFunction& prune) {
   SampleResult best;
   int successes = 0;
   auto consider = [&](Vec3 p) {
@@ -47,14 +47,8 @@ SampleResult throw_darts(const SampleDomain& domain, const std::vector<Vec3>& se
   };
   for (Vec3 s : seeds) consider(s);
 
-  // The pool: pieces, and (when pruning) each corner's exclusion mask.
-  const bool pruning = static_cast<bool>(exclusion) && domain.arity == 3;
   SampleDomain pool = domain, children;
-  std::vector<uint64_t> masks, child_masks;
-  if (pruning) {
-    masks.resize(pool.points.size());
-    for (std::size_t k = 0; k < pool.points.size(); ++k) masks[k] = exclusion(pool.points[k]);
-  }
+  pool.arity = domain.arity;
   std::vector<double> cumulative;
   for (int level = 0; level <= options.levels && pool.size() > 0; ++level) {
     cumulative.resize(pool.size());
@@ -69,13 +63,12 @@ SampleResult throw_darts(const SampleDomain& domain, const std::vector<Vec3>& se
     }
     if (successes >= options.successes || level == options.levels) break;
     // Without an exclusion test, splitting would not change where darts land.
-    if (!pruning && pool.arity == 3) continue;
+    if (!prune && pool.arity == 3) continue;
 
     // Refine: split every piece, drop children no point of which can be acceptable.
     children.clear();
     children.arity = pool.arity;
     children.points.reserve(pool.points.size() * 4);
-    child_masks.clear();
     for (std::size_t i = 0; i < pool.size(); ++i) {
       const Vec3* p = &pool.points[i * static_cast<std::size_t>(pool.arity)];
       if (pool.arity == 2) {
@@ -83,38 +76,25 @@ SampleResult throw_darts(const SampleDomain& domain, const std::vector<Vec3>& se
         children.points.insert(children.points.end(), {p[0], m, m, p[1]});
         continue;
       }
-      const Vec3 m01 = mid(p[0], p[1]), m12 = mid(p[1], p[2]), m20 = mid(p[2], p[0]);
-      const uint64_t* pm = &masks[3 * i];
-      const uint64_t k01 = exclusion(m01), k12 = exclusion(m12), k20 = exclusion(m20);
+      Vec3 m01 = mid(p[0], p[1]), m12 = mid(p[1], p[2]), m20 = mid(p[2], p[0]);
       const Vec3 kids[4][3] = {{p[0], m01, m20}, {m01, p[1], m12}, {m20, m12, p[2]}, {m01, m12, m20}};
-      const uint64_t kid_masks[4][3] = {{pm[0], k01, k20}, {k01, pm[1], k12}, {k20, k12, pm[2]}, {k01, k12, k20}};
-      for (int k = 0; k < 4; ++k) {
-        if ((kid_masks[k][0] & kid_masks[k][1] & kid_masks[k][2]) != 0) continue;
-        children.points.insert(children.points.end(), {kids[k][0], kids[k][1], kids[k][2]});
-        child_masks.insert(child_masks.end(), {kid_masks[k][0], kid_masks[k][1], kid_masks[k][2]});
-      }
+      for (const auto& k : kids)
+        if (!prune || !prune(k[0], k[1], k[2])) children.points.insert(children.points.end(), {k[0], k[1], k[2]});
     }
     // Keep the pool bounded: take an evenly spread subset.
     const std::size_t cap = static_cast<std::size_t>(options.max_pool);
     if (children.size() > cap) {
-      const std::size_t arity = static_cast<std::size_t>(children.arity);
       SampleDomain kept;
       kept.arity = children.arity;
-      kept.points.reserve(cap * arity);
-      std::vector<uint64_t> kept_masks;
-      if (pruning) kept_masks.reserve(cap * arity);
       const std::size_t offset = rng.next() % children.size();
       for (std::size_t j = 0; j < cap; ++j) {
         std::size_t i = (offset + j * children.size() / cap) % children.size();
-        const Vec3* p = &children.points[i * arity];
-        kept.points.insert(kept.points.end(), p, p + arity);
-        if (pruning) kept_masks.insert(kept_masks.end(), &child_masks[i * arity], &child_masks[i * arity] + arity);
+        const Vec3* p = &children.points[i * static_cast<std::size_t>(children.arity)];
+        kept.points.insert(kept.points.end(), p, p + children.arity);
       }
       children.points.swap(kept.points);
-      child_masks.swap(kept_masks);
     }
     pool.points.swap(children.points);
-    masks.swap(child_masks);
   }
   return best;
 }

@@ -36,15 +36,11 @@ struct SampleResult {
 };
 
 using ScoreFunction = std::function<double(Vec3)>;             // -inf: not acceptable
-// Bit k set: the point lies in convex exclusion region k (no acceptable
-// point there). A piece whose corners share a bit lies wholly inside that
-// region, so refinement drops it. Each point is classified once and its
-// mask inherited by the children that share it.
-using ExclusionMask = std::function<uint64_t(Vec3)>;
+using PruneFunction = std::function<bool(Vec3, Vec3, Vec3)>;   // true: piece wholly excluded
 
 // `seeds` are deterministic candidates (e.g. the ring centroid projected on
 // the surface) tried before any dart.
 SampleResult throw_darts(const SampleDomain& domain, const std::vector<Vec3>& seeds, const SamplerOptions& options,
-                         RandomStream& rng, const ScoreFunction& score, const ExclusionMask& exclusion);
+                         RandomStream& rng, const ScoreFunction& score, const PruneFunction& prune);
 
 }  // namespace ninety

@@ -149,17 +149,4 @@ bool FanConstraints::excludes_triangle(Vec3 q0, Vec3 q1, Vec3 q2) const {
   return false;
 }
 
-uint64_t FanConstraints::exclusion_mask(Vec3 p) const {
-  uint64_t mask = 0;
-  const int32_t n = std::min(m_, 21);
-  for (int32_t i = 0; i < n; ++i) {
-    const RingEdge& g = edges_[i];
-    const uint64_t in_ball = dot(g.a - p, g.b - p) < 0;
-    const uint64_t behind_a = dot(p - g.a, g.e) < 0;
-    const uint64_t behind_b = dot(p - g.b, g.e) > 0;
-    mask |= (in_ball | behind_a << 1 | behind_b << 2) << (3 * i);
-  }
-  return mask;
-}
-
 }  // namespace ninety

@@ -57,11 +57,6 @@ class FanConstraints {
   // lies wholly inside one exclusion region (a convex one: a diametral ball or
   // the outside of a slab plane). Only valid in Strict mode with max <= 90.
   bool excludes_triangle(Vec3 q0, Vec3 q1, Vec3 q2) const;
-  // The same regions as bits (three per ring edge: its diametral ball and
-  // the outsides of its two slab planes) for the first 21 ring edges, so
-  // that a triangle is excluded when its corners' masks share a bit.
-  // Leaving out the regions of further edges only prunes less.
-  uint64_t exclusion_mask(Vec3 p) const;
   bool can_prune() const { return mode_ == AcceptMode::Strict && bounds_.max_angle <= 90.0; }
 
   Vec3 center() const { return center_; }  // centroid of the ring

@@ -82,8 +82,8 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
     if (preference && std::isfinite(sc)) sc = preference(p);
     return sc;
   };
-  ExclusionMask prune;
-  if (fan.can_prune()) prune = [&](Vec3 q) { return fan.exclusion_mask(q); };
+  PruneFunction prune;
+  if (fan.can_prune()) prune = [&](Vec3 a, Vec3 b, Vec3 c) { return fan.excludes_triangle(a, b, c); };
   SampleResult r = throw_darts(domain, seeds, ctx.sampler, rng, score, prune);
   ctx.darts += r.darts;
   if (!r.found) return false;

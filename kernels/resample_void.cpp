@@ -21,8 +21,8 @@ bool resample_closed_void(OperatorContext& ctx, const VoidRegion& region, Accept
   surface_domain(ctx.surface, fan.center(), fan.radius(), fan.mean_normal(), domain);
   std::vector<Vec3> seeds{ctx.surface.closest_point(fan.center()).point};
   auto score = [&](Vec3 p) { return fan.score(p); };
-  ExclusionMask prune;
-  if (fan.can_prune()) prune = [&](Vec3 q) { return fan.exclusion_mask(q); };
+  PruneFunction prune;
+  if (fan.can_prune()) prune = [&](Vec3 a, Vec3 b, Vec3 c) { return fan.excludes_triangle(a, b, c); };
   SampleResult r = throw_darts(domain, seeds, ctx.sampler, rng, score, prune);
   ctx.darts += r.darts;
   if (!r.found) return false;

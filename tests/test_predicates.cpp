@@ -126,27 +126,6 @@ TEST_CASE("predicates: excluded sub-triangles are exactly those inside one conve
     for (double v = 0; u + v <= 1; v += 0.25) CHECK_FALSE(std::isfinite(fan.score(q0 + u * (q1 - q0) + v * (q2 - q0))));
 }
 
-TEST_CASE("predicates: corner exclusion masks exclude exactly the triangles the full test excludes", "[predicates]") {
-  CornerMesh mesh = CornerMesh::from_flat(regular_fan(7));
-  VoidRegion region;
-  std::vector<int32_t> star;
-  vertex_star(mesh, 0, star);
-  REQUIRE(build_closed_void(mesh, star, region));
-  FanConstraints fan(mesh, region, bounds(90, 0), AcceptMode::Strict);
-  RandomStream rng(3, 1);
-  auto random_point = [&] { return Vec3{2.4 * rng.uniform() - 1.2, 2.4 * rng.uniform() - 1.2, 0.0}; };
-  int excluded = 0;
-  for (int trial = 0; trial < 4000; ++trial) {
-    const Vec3 q0 = random_point(), q1 = q0 + 0.2 * (random_point() - q0), q2 = q0 + 0.2 * (random_point() - q0);
-    const bool by_masks = (fan.exclusion_mask(q0) & fan.exclusion_mask(q1) & fan.exclusion_mask(q2)) != 0;
-    CHECK(by_masks == fan.excludes_triangle(q0, q1, q2));
-    excluded += by_masks;
-  }
-  // Both outcomes occur, so the agreement means something.
-  CHECK(excluded > 100);
-  CHECK(excluded < 3900);
-}
-
 TEST_CASE("predicates: closest points on triangles and segments", "[predicates]") {
   Vec3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
   auto near = [](Vec3 p, Vec3 q) { return norm(p - q) < 1e-15; };
