@@ -136,7 +136,10 @@ double FanConstraints::score_relaxed(Vec3 p) const {
 
 bool FanConstraints::excludes_triangle(Vec3 q0, Vec3 q1, Vec3 q2) const {
   const Vec3 q[3] = {q0, q1, q2};
-  for (int32_t i = 0; i < m_; ++i) {
+  // Start at the edge that excluded the last piece: neighbouring pieces of
+  // a refinement are mostly excluded by the same region.
+  for (int32_t step = 0; step < m_; ++step) {
+    const int32_t i = (last_excluder_ + step) % m_;
     const RingEdge& g = edges_[i];
     bool in_ball = true, behind_a = true, behind_b = true;
     for (const Vec3& p : q) {
@@ -144,7 +147,10 @@ bool FanConstraints::excludes_triangle(Vec3 q0, Vec3 q1, Vec3 q2) const {
       behind_a = behind_a && dot(p - g.a, g.e) < 0;
       behind_b = behind_b && dot(p - g.b, g.e) > 0;
     }
-    if (in_ball || behind_a || behind_b) return true;
+    if (in_ball || behind_a || behind_b) {
+      last_excluder_ = i;
+      return true;
+    }
   }
   return false;
 }

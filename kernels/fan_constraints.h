@@ -78,6 +78,7 @@ class FanConstraints {
     bool has_outer = false;
   };
   std::vector<RingEdge> edges_;  // one allocation per void
+  mutable int32_t last_excluder_ = 0;  // where excludes_triangle starts looking
   Vec3 center_, mean_normal_;
   double radius_ = 0;
   int32_t old_obtuse_ = 0;
