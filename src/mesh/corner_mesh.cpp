@@ -16,26 +16,38 @@ CornerMesh CornerMesh::from_flat(const FlatMesh& mesh) {
   m.O.assign(m.V.size(), -1);
   m.vertex_corner.assign(m.x.size(), -1);
 
-  // Match each corner's facing edge (from, to) with a corner facing (to, from):
-  // sort corners by their undirected edge key.
-  struct EdgeCorner {
-    uint64_t key;
-    int32_t corner;
-  };
-  std::vector<EdgeCorner> edges(m.V.size());
-  for (int32_t c = 0; c < corners; ++c) {
-    uint64_t a = static_cast<uint32_t>(m.V[next(c)]);
-    uint64_t b = static_cast<uint32_t>(m.V[prev(c)]);
-    edges[c] = {std::min(a, b) << 32 | std::max(a, b), c};
+  // Match each corner's facing edge (from, to) with a corner facing (to, from).
+  // Bucket the corners by their edge's smaller vertex (a counting sort, in
+  // corner order), then pair equal edges inside each small bucket: linear
+  // time, and the same pairs a global sort by (edge, corner) would give.
+  const std::size_t n_vertices = m.x.size();
+  auto low = [&](int32_t c) { return std::min(m.V[next(c)], m.V[prev(c)]); };
+  auto high = [&](int32_t c) { return std::max(m.V[next(c)], m.V[prev(c)]); };
+  std::vector<int32_t> start(n_vertices + 1, 0), bucket(m.V.size());
+  for (int32_t c = 0; c < corners; ++c) ++start[static_cast<std::size_t>(low(c)) + 1];
+  for (std::size_t v = 0; v < n_vertices; ++v) start[v + 1] += start[v];
+  {
+    std::vector<int32_t> fill(start.begin(), start.end() - 1);
+    for (int32_t c = 0; c < corners; ++c) bucket[fill[low(c)]++] = c;
   }
-  std::sort(edges.begin(), edges.end(), [](const EdgeCorner& l, const EdgeCorner& r) {
-    return l.key != r.key ? l.key < r.key : l.corner < r.corner;
-  });
-  for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
-    if (edges[i].key == edges[i + 1].key) {
-      m.O[edges[i].corner] = edges[i + 1].corner;
-      m.O[edges[i + 1].corner] = edges[i].corner;
-      ++i;
+  for (std::size_t v = 0; v < n_vertices; ++v) {
+    int32_t* first = bucket.data() + start[v];
+    int32_t* last = bucket.data() + start[v + 1];
+    // By the other end, then by corner (the bucket is already in corner
+    // order). Buckets hold a vertex's edges: insertion sort unless huge.
+    auto by_high = [&](int32_t l, int32_t r) { return high(l) < high(r); };
+    if (last - first > 32) {
+      std::stable_sort(first, last, by_high);
+    } else {
+      for (int32_t* it = first + 1; it < last; ++it)
+        for (int32_t* j = it; j > first && by_high(*j, *(j - 1)); --j) std::swap(*j, *(j - 1));
+    }
+    for (int32_t* it = first; it + 1 < last; ++it) {
+      if (high(*it) == high(*(it + 1))) {
+        m.O[*it] = *(it + 1);
+        m.O[*(it + 1)] = *it;
+        ++it;
+      }
     }
   }
   for (int32_t c = 0; c < corners; ++c) m.vertex_corner[m.V[c]] = c;
