@@ -32,22 +32,53 @@ double smallest_cosine(const CornerMesh& mesh, int32_t t) {
 }  // namespace
 
 QualitySummary summarize(const CornerMesh& mesh, double max_angle) {
+  // Fixed blocks in parallel, joined in block order: min, max and counts
+  // come out the same with any thread count.
+  constexpr int32_t kBlock = 1 << 14;
+  const int32_t slots = mesh.face_slots();
+  const int32_t blocks = (slots + kBlock - 1) / kBlock;
+  std::vector<QualitySummary> parts(static_cast<std::size_t>(blocks));
+  const double cos_max = cos_degrees(max_angle);
+  tbb::parallel_for(0, blocks, [&](int32_t b) {
+    QualitySummary& part = parts[static_cast<std::size_t>(b)];
+    part.min_angle = 180;
+    part.max_angle = 0;
+    for (int32_t t = b * kBlock; t < std::min(slots, (b + 1) * kBlock); ++t) {
+      if (!mesh.face_alive(t)) continue;
+      Vec3 a = corner_position(mesh, 3 * t), p = corner_position(mesh, 3 * t + 1), c = corner_position(mesh, 3 * t + 2);
+      double ang[3];
+      triangle_angles(a, p, c, ang);
+      part.min_angle = std::min({part.min_angle, ang[0], ang[1], ang[2]});
+      part.max_angle = std::max({part.max_angle, ang[0], ang[1], ang[2]});
+      if (is_bad_triangle(a, p, c, cos_max)) ++part.obtuse;
+    }
+  });
   QualitySummary s;
   s.vertices = mesh.live_vertices();
   s.faces = mesh.live_faces();
   s.min_angle = 180;
   s.max_angle = 0;
-  const double cos_max = cos_degrees(max_angle);
-  for (int32_t t = 0; t < mesh.face_slots(); ++t) {
-    if (!mesh.face_alive(t)) continue;
-    Vec3 a = corner_position(mesh, 3 * t), b = corner_position(mesh, 3 * t + 1), c = corner_position(mesh, 3 * t + 2);
-    double ang[3];
-    triangle_angles(a, b, c, ang);
-    s.min_angle = std::min({s.min_angle, ang[0], ang[1], ang[2]});
-    s.max_angle = std::max({s.max_angle, ang[0], ang[1], ang[2]});
-    if (is_bad_triangle(a, b, c, cos_max)) ++s.obtuse;
+  for (const QualitySummary& part : parts) {
+    s.min_angle = std::min(s.min_angle, part.min_angle);
+    s.max_angle = std::max(s.max_angle, part.max_angle);
+    s.obtuse += part.obtuse;
   }
   return s;
+}
+
+std::vector<int32_t> bad_face_slots(const CornerMesh& mesh, double max_angle) {
+  constexpr int32_t kBlock = 1 << 14;
+  const int32_t slots = mesh.face_slots();
+  const int32_t blocks = (slots + kBlock - 1) / kBlock;
+  std::vector<std::vector<int32_t>> parts(static_cast<std::size_t>(blocks));
+  const double cos_bad = cos_degrees(max_angle);
+  tbb::parallel_for(0, blocks, [&](int32_t b) {
+    for (int32_t t = b * kBlock; t < std::min(slots, (b + 1) * kBlock); ++t)
+      if (mesh.face_alive(t) && smallest_cosine(mesh, t) < cos_bad) parts[static_cast<std::size_t>(b)].push_back(t);
+  });
+  std::vector<int32_t> bad;
+  for (const auto& part : parts) bad.insert(bad.end(), part.begin(), part.end());
+  return bad;
 }
 
 Remesher::Remesher(const FlatMesh& input, const RemeshOptions& options)
@@ -61,23 +92,20 @@ Remesher::Remesher(const FlatMesh& input, const RemeshOptions& options)
   arena_ = options_.threads > 0 ? std::make_unique<tbb::task_arena>(options_.threads)
                                 : std::make_unique<tbb::task_arena>();
   boundary_.init(mesh_, *surface_);
-  report_.in = summarize(mesh_, options_.max_angle);
+  arena_->execute([&] { report_.in = summarize(mesh_, options_.max_angle); });
   bounds_.max_angle = options_.max_angle;
   bounds_.min_angle = options_.min_angle >= 0 ? options_.min_angle : report_.in.min_angle;
   bounds_.finalize();
   report_.min_angle_bound = bounds_.min_angle;
   report_.max_angle_bound = bounds_.max_angle;
   state_.obtuse = state_.obtuse_initial = report_.in.obtuse;
-  const double cos_bad = cos_degrees(bounds_.max_angle);
-  for (int32_t t = 0; t < mesh_.face_slots(); ++t)
-    if (mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) bad_faces_.push_back(t);
+  arena_->execute([&] { bad_faces_ = bad_face_slots(mesh_, bounds_.max_angle); });
   state_.vertices = report_.in.vertices;
 }
 
 int64_t Remesher::count_bad() const {
   int64_t n = 0;
-  for (int32_t t = 0; t < mesh_.face_slots(); ++t)
-    if (mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_degrees(bounds_.max_angle)) ++n;
+  arena_->execute([&] { n = static_cast<int64_t>(bad_face_slots(mesh_, bounds_.max_angle).size()); });
   return n;
 }
 

@@ -27,8 +27,10 @@ struct PassResult {
   OperatorCounters counters;
 };
 
-// Angle statistics of a mesh's live triangles.
+// Angle statistics of a mesh's live triangles (in parallel, deterministic).
 QualitySummary summarize(const CornerMesh& mesh, double max_angle);
+// The slots of the live triangles with an angle above max_angle, in order.
+std::vector<int32_t> bad_face_slots(const CornerMesh& mesh, double max_angle);
 
 class Remesher {
  public:
