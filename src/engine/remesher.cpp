@@ -375,7 +375,10 @@ PassResult Remesher::run_pass_here(Operator op) {
     }
     const int64_t tried = result.counters.attempts - at_start.attempts;
     const int64_t fixed = result.counters.successes - at_start.successes;
-    const bool again = !stopped_ && !budget_spent && sweep + 1 < options_.sweeps_per_pass && fixed > 0 &&
+    // Only relocation sweeps again: it is cheap per attempt, while a failed
+    // attractor or repeller attempt costs a dozen relocations.
+    const bool again = op == Operator::Relocation && !stopped_ && !budget_spent &&
+                       sweep + 1 < options_.sweeps_per_pass && fixed > 0 &&
                        static_cast<double>(fixed) >= options_.sweep_success_share * static_cast<double>(tried);
     std::vector<int32_t> retry;
     refresh_bad_faces(again ? &retry : nullptr);
