@@ -11,7 +11,7 @@ Vec3 face_normal(const CornerMesh& mesh, int32_t t) {
 }
 
 void vertex_star(const CornerMesh& mesh, int32_t v, std::vector<int32_t>& faces) {
-  std::vector<int32_t> corners;
+  thread_local std::vector<int32_t> corners;  // scratch: no allocation per call
   mesh.corners_around(v, corners);
   faces.clear();
   for (int32_t c : corners) faces.push_back(CornerMesh::face_of(c));

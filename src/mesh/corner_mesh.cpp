@@ -107,9 +107,22 @@ bool CornerMesh::is_boundary_vertex(int32_t v) const {
 }
 
 int32_t CornerMesh::valence(int32_t v) const {
-  std::vector<int32_t> ring;
-  corners_around(v, ring);
-  return static_cast<int32_t>(ring.size());
+  // corners_around's walk, counting instead of collecting (no allocation:
+  // void building asks this of every ring vertex).
+  const int32_t start = vertex_corner[v];
+  if (start < 0) return 0;
+  int32_t first = start;
+  for (;;) {
+    int32_t c = swing_cw(first);
+    if (c < 0 || c == start) break;
+    first = c;
+  }
+  int32_t count = 0, c = first;
+  do {
+    ++count;
+    c = swing_ccw(c);
+  } while (c >= 0 && c != first);
+  return count;
 }
 
 int32_t CornerMesh::allocate_face() {
