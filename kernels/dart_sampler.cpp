@@ -47,13 +47,21 @@ SampleResult throw_darts(const SampleDomain& domain, const std::vector<Vec3>& se
   };
   for (Vec3 s : seeds) consider(s);
 
-  SampleDomain pool = domain, children;
-  pool.arity = domain.arity;
+  // The pool is the caller's domain until a refinement replaces it, and its
+  // cumulative measure is recomputed only then.
+  const SampleDomain* current = &domain;
+  SampleDomain refined, children;
   std::vector<double> cumulative;
-  for (int level = 0; level <= options.levels && pool.size() > 0; ++level) {
-    cumulative.resize(pool.size());
-    double total = 0;
-    for (std::size_t i = 0; i < pool.size(); ++i) cumulative[i] = (total += piece_measure(pool, i));
+  double total = 0;
+  bool measured = false;
+  for (int level = 0; level <= options.levels && current->size() > 0; ++level) {
+    const SampleDomain& pool = *current;
+    if (!measured) {
+      cumulative.resize(pool.size());
+      total = 0;
+      for (std::size_t i = 0; i < pool.size(); ++i) cumulative[i] = (total += piece_measure(pool, i));
+      measured = true;
+    }
     if (!(total > 0)) break;
     for (int d = 0; d < options.darts; ++d) {
       const double r = rng.uniform() * total;
@@ -94,7 +102,10 @@ SampleResult throw_darts(const SampleDomain& domain, const std::vector<Vec3>& se
       }
       children.points.swap(kept.points);
     }
-    pool.points.swap(children.points);
+    refined.arity = children.arity;
+    refined.points.swap(children.points);
+    current = &refined;
+    measured = false;
   }
   return best;
 }
