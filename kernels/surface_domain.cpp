@@ -6,12 +6,14 @@
 namespace ninety {
 
 void surface_domain(const SurfaceIndex& surface, Vec3 center, double radius, Vec3 mean_normal, SampleDomain& out) {
-  std::vector<int32_t> near;
+  thread_local std::vector<int32_t> near;  // scratch: no allocation per call
+  near.clear();
   surface.triangles_near(center, radius, near);
   // Embree reports in traversal order; sort so the pool is the same on every run.
   std::sort(near.begin(), near.end());
   out.arity = 3;
   out.clear();
+  out.points.reserve(3 * near.size());
   for (int32_t t : near) {
     // Triangles facing away (the far side of a thin part) cannot host a
     // vertex that keeps the void's orientation.
