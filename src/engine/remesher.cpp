@@ -131,13 +131,13 @@ int patch_rings(Operator op, bool wide, int shake_rings) {
   return rings;
 }
 
-PassResult Remesher::run_pass(Operator op) {
+PassResult Remesher::run_pass(Operator op, PatchChooser* chooser) {
   PassResult result;
-  arena_->execute([&] { result = run_pass_here(op); });
+  arena_->execute([&] { result = run_pass_here(op, chooser); });
   return result;
 }
 
-PassResult Remesher::run_pass_here(Operator op) {
+PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
   PassResult result;
   result.op = op;
   const double cos_bad = cos_degrees(bounds_.max_angle);
@@ -179,13 +179,13 @@ PassResult Remesher::run_pass_here(Operator op) {
   const uint64_t pass_key = static_cast<uint64_t>(state_.operator_pass);
   // Keep the vertex count near the input's: a remesher that halves or
   // doubles the mesh has changed the user's resolution.
-  const bool removes = op == Operator::Ejection || op == Operator::AttractorEjection;
-  const bool adds = op == Operator::Injection || op == Operator::RepellerInjection;
+  auto removes = [](Operator o) { return o == Operator::Ejection || o == Operator::AttractorEjection; };
+  auto adds = [](Operator o) { return o == Operator::Injection || o == Operator::RepellerInjection; };
   const double v_in = static_cast<double>(report_.in.vertices);
-  auto budget = [&]() -> int64_t {
+  auto budget = [&](Operator o) -> int64_t {
     const double v = mesh_.live_vertices();
-    if (removes) return static_cast<int64_t>(std::floor(v - (1.0 - options_.vertex_budget) * v_in));
-    if (adds) return static_cast<int64_t>(std::floor((1.0 + options_.vertex_budget) * v_in - v));
+    if (removes(o)) return static_cast<int64_t>(std::floor(v - (1.0 - options_.vertex_budget) * v_in));
+    if (adds(o)) return static_cast<int64_t>(std::floor((1.0 + options_.vertex_budget) * v_in - v));
     return std::numeric_limits<int64_t>::max();
   };
 
@@ -194,12 +194,13 @@ PassResult Remesher::run_pass_here(Operator op) {
   // whose patch an earlier class's topology edit touched waits for the next
   // coloring, as does one left without a color.
   // A flip-then-relocate writes triangles out to ring 2 and reads ring 3.
-  const int rings = std::max(patch_rings(op, wide, shake ? shake_rings : 0), flip ? 3 : 0);
+  auto rings_of = [&](Operator o) { return std::max(patch_rings(o, wide, shake ? shake_rings : 0), flip ? 3 : 0); };
   constexpr std::size_t kChunk = 1 << 18;
   std::vector<int32_t> pending;
   pending.reserve(bad.size());
   for (const auto& entry : bad) pending.push_back(entry.second);
   std::vector<int32_t> chunk, later, members;
+  std::vector<Operator> ops;  // per candidate of the chunk
   struct Outcome {
     uint8_t ok = 0, edited = 0, changed = 0;
     int64_t darts = 0;
@@ -223,6 +224,12 @@ PassResult Remesher::run_pass_here(Operator op) {
       if (mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) chunk.push_back(t);
     }
     if (chunk.empty()) break;
+    ops.assign(chunk.size(), op);
+    if (chooser) chooser->choose(mesh_, chunk, ops);
+    // The widest patch any chosen operator needs.
+    int rings = rings_of(op);
+    if (chooser)
+      for (Operator o : ops) rings = std::max(rings, rings_of(o));
     coloring_.build(mesh_, chunk, rings);
     std::vector<uint8_t> deferred(chunk.size(), 0);
     if (++dirty_generation_ == 0) {
@@ -245,14 +252,29 @@ PassResult Remesher::run_pass_here(Operator op) {
         else
           members.push_back(static_cast<int32_t>(i));
       }
-      const int64_t allowed = budget();
-      if (allowed <= 0) {
-        budget_spent = true;
-        break;
-      }
-      if (static_cast<int64_t>(members.size()) > allowed) {
-        members.resize(static_cast<std::size_t>(allowed));
-        budget_spent = true;
+      if (chooser) {
+        // Mixed operators: a spent budget blocks only the operators it
+        // limits; the pass goes on with the others.
+        int64_t remove_left = budget(Operator::Ejection), add_left = budget(Operator::Injection);
+        std::size_t kept = 0;
+        for (int32_t i : members) {
+          const Operator o = ops[static_cast<std::size_t>(i)];
+          int64_t* left = removes(o) ? &remove_left : adds(o) ? &add_left : nullptr;
+          if (left && *left <= 0) continue;
+          if (left) --*left;
+          members[kept++] = i;
+        }
+        members.resize(kept);
+      } else {
+        const int64_t allowed = budget(op);
+        if (allowed <= 0) {
+          budget_spent = true;
+          break;
+        }
+        if (static_cast<int64_t>(members.size()) > allowed) {
+          members.resize(static_cast<std::size_t>(allowed));
+          budget_spent = true;
+        }
       }
       // Each patch gets its own slots: at most two more triangles and one
       // more vertex than it frees.
@@ -265,6 +287,7 @@ PassResult Remesher::run_pass_here(Operator op) {
       tbb::parallel_for(tbb::blocked_range<int32_t>(0, n, 1), [&](const tbb::blocked_range<int32_t>& range) {
         for (int32_t j = range.begin(); j < range.end(); ++j) {
           const int32_t t = chunk[members[j]];
+          const Operator op_t = ops[static_cast<std::size_t>(members[j])];
           Outcome& o = outcomes[j];
           if (!mesh_.face_alive(t) || smallest_cosine(mesh_, t) >= cos_bad) continue;
           // A time limit is honoured inside a class too (a huge mesh's class
@@ -272,13 +295,13 @@ PassResult Remesher::run_pass_here(Operator op) {
           if (out_of_time()) continue;
           SlotAllocator slots(mesh_, {face_slots[2 * j], face_slots[2 * j + 1]}, {vertex_slots[j]});
           OperatorContext ctx{mesh_, *surface_, boundary_, bounds, sampler, AcceptMode::Strict, wide, 0, &slots};
-          RandomStream rng(options_.seed, pass_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op));
-          bool ok = apply_operator(op, ctx, t, rng);
+          RandomStream rng(options_.seed, pass_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op_t));
+          bool ok = apply_operator(op_t, ctx, t, rng);
           if (!ok && flip && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad)
             ok = flip_then_relocate(ctx, t, rng, shake ? options_.assisted_tries : 0);
           if (!ok && relax && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) {
             ctx.mode = AcceptMode::Improving;
-            ok = apply_operator(op, ctx, t, rng);
+            ok = apply_operator(op_t, ctx, t, rng);
           }
           // Still stuck after several fruitless rounds: change the
           // neighbourhood without making anything worse.
@@ -314,13 +337,17 @@ PassResult Remesher::run_pass_here(Operator op) {
           mesh_.return_dead_vertex(vertex_slots[j]);
           continue;
         }
+        const std::size_t i = static_cast<std::size_t>(members[j]);
+        auto& by_op = result.by_operator[static_cast<int>(ops[i])];
+        ++by_op.attempts;
+        by_op.successes += o.ok;
         ++result.counters.attempts;
         result.counters.successes += o.ok;
         report_.darts += o.darts - 1;
+        if (chooser) chooser->attempted(mesh_, i, ops[i], o.ok != 0, o.darts - 1);
         mesh_.add_live(o.face_change, o.vertex_change);
         for (int32_t f : o.spare_faces) mesh_.return_dead_face(f);
         for (int32_t v : o.spare_vertices) mesh_.return_dead_vertex(v);
-        const std::size_t i = static_cast<std::size_t>(members[j]);
         if (o.edited)
           for (const int32_t* v = coloring_.patch_begin(i); v != coloring_.patch_end(i); ++v)
             dirty_[*v] = dirty_generation_;
@@ -336,9 +363,10 @@ PassResult Remesher::run_pass_here(Operator op) {
   }
   refresh_bad_faces();
   result.obtuse_after = static_cast<int64_t>(bad_faces_.size());
-  auto& total = state_.counters[static_cast<int>(op)];
-  total.attempts += result.counters.attempts;
-  total.successes += result.counters.successes;
+  for (int k = 0; k < kOperatorCount; ++k) {
+    state_.counters[k].attempts += result.by_operator[k].attempts;
+    state_.counters[k].successes += result.by_operator[k].successes;
+  }
   return result;
 }
 
@@ -365,7 +393,7 @@ RemeshReport Remesher::run_here(Schedule& schedule) {
       break;
     }
     const Operator op = schedule.next(state_);
-    PassResult pass = run_pass(op);
+    PassResult pass = run_pass(op, schedule.patch_chooser());
     state_.obtuse = pass.obtuse_after;
     state_.vertices = mesh_.live_vertices();
     state_.end_pass();

@@ -3,6 +3,7 @@
 // (obtuse) triangle is left or a limit is hit. A pass visits every bad
 // triangle, worst first, and applies the pass's operator to it.
 #pragma once
+#include <array>
 #include <chrono>
 #include <functional>
 #include <memory>
@@ -25,6 +26,7 @@ struct PassResult {
   Operator op = Operator::Relocation;
   int64_t obtuse_before = 0, obtuse_after = 0;
   OperatorCounters counters;
+  std::array<OperatorCounters, kOperatorCount> by_operator{};  // the same, split by operator
 };
 
 // Angle statistics of a mesh's live triangles.
@@ -35,8 +37,9 @@ class Remesher {
   // `input` must already be validated (an oriented manifold, no zero-area face).
   Remesher(const FlatMesh& input, const RemeshOptions& options);
 
-  // One pass of `op` over every current bad triangle.
-  PassResult run_pass(Operator op);
+  // One pass of `op` over every current bad triangle; with a chooser, of
+  // the operator it picks per triangle.
+  PassResult run_pass(Operator op, PatchChooser* chooser = nullptr);
   // Passes until done or a limit; fills the report.
   RemeshReport run(Schedule& schedule);
   // Called after every pass (progress display, invariant checks in tests).
@@ -56,7 +59,7 @@ class Remesher {
 
  private:
   bool out_of_time() const;
-  PassResult run_pass_here(Operator op);
+  PassResult run_pass_here(Operator op, PatchChooser* chooser);
   // bad_faces_ after a pass: the old set and the faces around touched_.
   void refresh_bad_faces();
   RemeshReport run_here(Schedule& schedule);

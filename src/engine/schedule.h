@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "engine/patch_chooser.h"
 #include "engine/remesh_options.h"
 #include "kernels/operator.h"
 
@@ -35,6 +36,9 @@ class Schedule {
   virtual ~Schedule() = default;
   virtual Operator next(const ScheduleState& state) = 0;
   virtual std::string name() const = 0;
+  // A schedule that also picks the operator per bad triangle (the pass
+  // then applies next()'s operator only where the chooser keeps it).
+  virtual PatchChooser* patch_chooser() { return nullptr; }
 };
 
 // The reference order: relocation, ejection, injection, attractor ejection,
