@@ -5,6 +5,7 @@
 
 #include "mesh/input_error.h"
 #include "rl/learned_schedule.h"
+#include "rl/patch_schedule.h"
 
 namespace ninety::rl {
 
@@ -14,8 +15,11 @@ std::unique_ptr<Schedule> make_schedule(const std::string& name_or_path, uint64_
   if (!std::filesystem::exists(name_or_path))
     throw InputError("schedule '" + name_or_path +
                      "' is neither fixed, random nor an existing policy file (POLICY.json from ninety train)");
-  return std::make_unique<LearnedSchedule>(load_policy(name_or_path), seed,
-                                           std::filesystem::path(name_or_path).stem().string());
+  const std::string label = std::filesystem::path(name_or_path).stem().string();
+  // A per-patch policy says so in its "format" field.
+  if (policy_format(name_or_path) == patch_policy_kind().format)
+    return std::make_unique<PatchSchedule>(load_policy(name_or_path, patch_policy_kind()), seed, label);
+  return std::make_unique<LearnedSchedule>(load_policy(name_or_path), seed, label);
 }
 
 }  // namespace ninety::rl

@@ -1,0 +1,61 @@
+// The per-patch scheduler (see patch_schedule.h).
+#include "rl/patch_schedule.h"
+
+#include "kernels/random_stream.h"
+#include "rl/exploration.h"
+
+namespace ninety::rl {
+
+const PolicyKind& patch_policy_kind() {
+  static const PolicyKind kind{"ninety-patch-policy", PatchFeatures::names(), {"patch-q"}, kOperatorCount};
+  return kind;
+}
+
+Policy make_patch_policy(const std::vector<int>& hidden, uint64_t seed) {
+  std::vector<int> sizes = {PatchFeatures::kSize};
+  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+  sizes.push_back(kOperatorCount);
+  return Policy{"per-patch", "patch-q", PatchFeatures::names(), Mlp(sizes, seed)};
+}
+
+Operator PatchSchedule::next(const ScheduleState& state) {
+  // A run starts at pass 0: forget the previous run's history.
+  if (state.operator_pass == 0) {
+    features_.reset();
+    input_vertices_ = state.vertices;
+  }
+  pass_ = state.operator_pass;
+  features_.begin_pass(state, input_vertices_, vertex_budget_);
+  return Operator::Relocation;
+}
+
+void PatchSchedule::choose(const CornerMesh& mesh, const std::vector<int32_t>& candidates, std::vector<Operator>& ops) {
+  if (candidates.empty()) return;
+  last_features_ = features_.compute(mesh, candidates);
+  const Matrix values = policy_.net.forward(last_features_);  // one batched pass over all candidates
+  const Vector allowed = features_.allowed(mesh);
+  const Matrix mask = allowed.replicate(1, values.cols());
+  int allowed_count = 0;
+  for (int k = 0; k < kOperatorCount; ++k) allowed_count += allowed[k] > 0;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    int k = argmax_column(values, static_cast<Eigen::Index>(i), mask);
+    if (epsilon > 0) {
+      RandomStream rng(seed_, 0x9a7c4, static_cast<uint64_t>(pass_), static_cast<uint64_t>(candidates[i]));
+      if (rng.uniform() < epsilon) {
+        int pick = static_cast<int>(rng.next() % static_cast<uint64_t>(allowed_count));
+        for (k = 0; k < kOperatorCount; ++k)
+          if (allowed[k] > 0 && pick-- == 0) break;
+      }
+    }
+    ops[i] = static_cast<Operator>(k);
+    ++chosen[static_cast<std::size_t>(k)];
+  }
+}
+
+void PatchSchedule::attempted(const CornerMesh& mesh, std::size_t index, Operator op, bool ok, int64_t darts) {
+  if (on_sample && static_cast<Eigen::Index>(index) < last_features_.cols())
+    on_sample(last_features_.col(static_cast<Eigen::Index>(index)), op, ok, darts);
+  features_.record(mesh, index, op, ok);
+}
+
+}  // namespace ninety::rl
