@@ -2,6 +2,8 @@
 // learns an operator schedule with one (or several, comma-separated, or
 // "all") of the seed report's seven configurations, writes the policy of the
 // best run, the learning curves as CSV and a plot of them as SVG.
+// `--algo per-patch` trains the per-patch scheduler instead (rl/patch_trainer.h;
+// --steps counts engine passes, --cost the work cost per thousand darts).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +17,8 @@
 #include "report_json.h"
 #include "rl/learner.h"
 #include "rl/mesh_set.h"
+#include "rl/patch_schedule.h"
+#include "rl/patch_trainer.h"
 #include "rl/policy_file.h"
 #include "rl/svg_plot.h"
 #include "rl/trainer.h"
@@ -25,6 +29,7 @@ namespace {
 
 std::vector<std::string> split_algorithms(const std::string& text) {
   if (text == "all") return rl::algorithm_names();
+  if (text == "per-patch") return {text};
   std::vector<std::string> out;
   std::size_t begin = 0;
   while (begin <= text.size()) {
@@ -39,7 +44,8 @@ std::vector<std::string> split_algorithms(const std::string& text) {
       std::string list;
       for (const auto& a : rl::algorithm_names()) list += (list.empty() ? "" : ", ") + a;
       throw InputError("option --algo: unknown algorithm '" + name + "' (" + list +
-                       ", or all; fixed and random give reference curves)");
+                       ", or all; fixed and random give reference curves; per-patch, alone, trains the "
+                       "per-patch scheduler)");
     }
     out.push_back(name);
   }
@@ -54,13 +60,48 @@ std::string policy_path(const std::string& output, const std::string& algorithm,
   return (p.parent_path() / (p.stem().string() + "-" + algorithm + p.extension().string())).string();
 }
 
+// `--algo per-patch`: the contextual-bandit trainer of the per-patch
+// scheduler; its curve is the mean reward per attempt, per pass.
+int train_per_patch_command(const rl::PatchTrainOptions& opt,
+                            std::shared_ptr<const std::vector<rl::TrainingMesh>> meshes, const std::string& output,
+                            const std::string& curves_path, const std::string& plot_path, int64_t bin, bool quiet) {
+  const rl::PatchTrainResult r = rl::train_per_patch(opt, std::move(meshes), [&](const std::string& line) {
+    if (!quiet) std::fprintf(stderr, "%s\n", line.c_str());
+  });
+  rl::save_policy(output, r.policy, rl::patch_policy_kind());
+  std::printf("per-patch: %d run(s) of %lld passes in %.1f s, %lld episodes, %lld solved, %lld samples; best run %d -> %s\n",
+              opt.runs, static_cast<long long>(opt.steps), r.seconds, static_cast<long long>(r.episodes),
+              static_cast<long long>(r.solved), static_cast<long long>(r.samples), r.best_run, output.c_str());
+  std::string csv = "pass,per-patch\n";
+  rl::Series series;
+  series.label = "per-patch";
+  const std::size_t n = r.curve.size(), width = static_cast<std::size_t>(bin);
+  const std::size_t bins = std::max<std::size_t>(1, n / width);
+  for (std::size_t b = 0; b < bins; ++b) {
+    const std::size_t lo = b * width, hi = b + 1 == bins ? n : lo + width;
+    double sum = 0;
+    for (std::size_t i = lo; i < hi; ++i) sum += r.curve[i];
+    const double mean = sum / static_cast<double>(std::max<std::size_t>(1, hi - lo));
+    char line[64];
+    std::snprintf(line, sizeof line, "%zu,%.5f\n", hi, mean);
+    csv += line;
+    series.x.push_back(static_cast<double>(hi));
+    series.y.push_back(mean);
+  }
+  write_text_atomically(curves_path, csv);
+  write_text_atomically(plot_path, rl::line_chart_svg({series}, "Per-patch scheduler: mean reward per attempt",
+                                                      "engine passes", "reward per attempt (binned)"));
+  std::printf("curves: %s, plot: %s\n", curves_path.c_str(), plot_path.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int train_command(int argc, char** argv) {
   Arguments args(argc, argv, 2,
                  {"algo", "meshes", "steps", "runs", "seed", "output", "curves", "plot", "batch", "lr", "lambda",
                   "gamma", "epsilon", "temperature", "budget-per-vertex", "min-budget", "max-budget", "bin",
-                  "time-limit", "threads"},
+                  "time-limit", "threads", "cost"},
                  {"quiet"});
   if (!args.positional().empty()) throw InputError("train takes no positional argument: use --meshes DIR|FILES");
   const std::string output = args.text("output", "");
@@ -94,6 +135,18 @@ int train_command(int argc, char** argv) {
   const bool quiet = args.has("quiet");
 
   auto meshes = std::make_shared<const std::vector<rl::TrainingMesh>>(rl::load_meshes(rl::mesh_files(mesh_spec)));
+  if (algorithms.front() == "per-patch") {
+    rl::PatchTrainOptions popt;
+    popt.steps = opt.steps;
+    popt.runs = opt.runs;
+    popt.seed = opt.seed;
+    popt.env = opt.env;
+    popt.learning_rate = args.number("lr", popt.learning_rate, 0.0, 10.0);
+    popt.epsilon = args.number("epsilon", popt.epsilon, 0.0, 1.0);
+    popt.cost_per_kilodart = args.number("cost", popt.cost_per_kilodart, 0.0, 1e3);
+    return train_per_patch_command(popt, meshes, output, curves_path, plot_path,
+                                   bin > 0 ? bin : std::max<int64_t>(1, opt.steps / 40), quiet);
+  }
   std::vector<rl::TrainResult> results;
   for (const std::string& algorithm : algorithms) {
     opt.algorithm = algorithm;
