@@ -1,5 +1,6 @@
-// make_schedule: the schedule a --schedule value names: "fixed", "random"
-// or the path of a policy file written by `ninety train` (a global one, or a
+// make_schedule: the schedule a --schedule value names: "fixed", "random",
+// "patch-random" (a uniformly random operator per bad triangle: the control
+// for the per-patch scheduler) or the path of a policy file written by `ninety train` (a global one, or a
 // per-patch one from `--algo per-patch`).
 #pragma once
 #include <cstdint>

@@ -180,6 +180,10 @@ TEST_CASE("rl: a per-patch policy file round-trips and decides the same") {
   CHECK(same(run(b, mesh, 1), ta));
   CHECK(same(run(*from_file, mesh, 1), ta));
   CHECK(same(run(a, mesh, 1), ta));  // reusable for another run: the history starts afresh
+  // The control: a random operator per triangle, the same for the same seed.
+  auto r1 = make_schedule("patch-random", 4), r2 = make_schedule("patch-random", 4);
+  CHECK(r1->name() == "patch-random");
+  CHECK(same(run(*r1, mesh, 1), run(*r2, mesh, 2)));
 
   // The global loader refuses a per-patch file and the other way round.
   CHECK_THROWS_WITH(load_policy(path), Catch::Contains("not a ninety policy"));
