@@ -32,6 +32,11 @@ struct Adam {
   }
 };
 
+const int kBalance = [] {
+  const auto names = PatchFeatures::names();
+  return static_cast<int>(std::find(names.begin(), names.end(), "vertex_balance") - names.begin());
+}();
+
 struct Replay {
   Matrix x;
   std::vector<int> action;
@@ -50,8 +55,14 @@ struct Replay {
 
 }  // namespace
 
-double patch_reward(bool ok, int64_t darts, double cost_per_kilodart) {
-  return (ok ? 1.0 : 0.0) - cost_per_kilodart * static_cast<double>(darts) / 1000.0;
+double patch_reward(bool ok, int64_t darts, Operator op, double balance, const PatchTrainOptions& options) {
+  double r = (ok ? 1.0 : 0.0) - options.cost_per_kilodart * static_cast<double>(darts) / 1000.0;
+  // Only a committed edit spends budget.
+  const bool removes = op == Operator::Ejection || op == Operator::AttractorEjection;
+  const bool adds = op == Operator::Injection || op == Operator::RepellerInjection;
+  if (ok && removes) r -= options.balance_cost * std::max(0.0, 1.0 - 2.0 * balance);
+  if (ok && adds) r -= options.balance_cost * std::max(0.0, 2.0 * balance - 1.0);
+  return r;
 }
 
 PatchTrainResult train_per_patch(const PatchTrainOptions& options,
@@ -60,7 +71,7 @@ PatchTrainResult train_per_patch(const PatchTrainOptions& options,
   const auto start = std::chrono::steady_clock::now();
   PatchTrainResult result;
   const int64_t steps = std::max<int64_t>(1, options.steps);
-  result.curve.assign(static_cast<std::size_t>(steps), 0.0);
+  result.curve.assign(static_cast<std::size_t>(steps), PatchTrainResult::PassPoint{});
   double best_score = -1e300;
 
   for (int run = 0; run < options.runs; ++run) {
@@ -75,12 +86,13 @@ PatchTrainResult train_per_patch(const PatchTrainOptions& options,
     // This pass's samples, subsampled into the replay buffer.
     std::vector<std::pair<Vector, std::pair<int, double>>> fresh;
     double pass_reward = 0;
-    int64_t pass_samples = 0;
+    int64_t pass_samples = 0, pass_successes = 0;
     schedule.on_sample = [&](const Vector& f, Operator op, bool ok, int64_t darts) {
-      const double r = patch_reward(ok, darts, options.cost_per_kilodart);
+      const double r = patch_reward(ok, darts, op, f[kBalance], options);
       fresh.push_back({f, {static_cast<int>(op), r}});
       pass_reward += r;
       ++pass_samples;
+      pass_successes += ok;
       result.attempts[static_cast<std::size_t>(op)] += 1;
       result.successes[static_cast<std::size_t>(op)] += ok;
       result.darts[static_cast<std::size_t>(op)] += darts;
@@ -102,8 +114,10 @@ PatchTrainResult train_per_patch(const PatchTrainOptions& options,
           if (n <= keep || (i * keep) / n != ((i + 1) * keep) / n) replay.add(fresh[i].first, fresh[i].second.first,
                                                                                 fresh[i].second.second);
         fresh.clear();
-        const double mean = pass_samples ? pass_reward / static_cast<double>(pass_samples) : 0.0;
-        result.curve[static_cast<std::size_t>(pass)] += mean / options.runs;
+        auto& point = result.curve[static_cast<std::size_t>(pass)];
+        point.reward += pass_reward;
+        point.successes += pass_successes;
+        point.attempts += pass_samples;
         if (4 * pass >= 3 * steps) {
           tail_reward += pass_reward;
           tail_samples += pass_samples;
@@ -113,6 +127,7 @@ PatchTrainResult train_per_patch(const PatchTrainOptions& options,
         const int64_t count = std::min<int64_t>(options.max_updates_per_pass, wanted);
         pass_reward = 0;
         pass_samples = 0;
+        pass_successes = 0;
         for (int64_t u = 0; u < count && replay.size >= options.minibatch; ++u, ++updates) {
           RandomStream pick(run_seed, 0xb0f, static_cast<uint64_t>(updates));
           Matrix x(PatchFeatures::kSize, options.minibatch);
@@ -142,6 +157,11 @@ PatchTrainResult train_per_patch(const PatchTrainOptions& options,
       const RemeshReport report = remesher.run(schedule);
       ++episodes;
       solved += report.out.obtuse == 0;
+      if (pass > 0 && report.stop_reason != "interrupted") {
+        auto& point = result.curve[static_cast<std::size_t>(pass - 1)];
+        ++point.episodes_ended;
+        point.episodes_solved += report.out.obtuse == 0;
+      }
       if (progress && episodes % 10 == 0) {
         std::string line = "per-patch run " + std::to_string(run + 1) + ": " + std::to_string(pass) + " passes, " +
                            std::to_string(episodes) + " episodes, " + std::to_string(solved) + " solved; attempts/success/darts:";

@@ -95,7 +95,8 @@ int remesh_command(int argc, char** argv) {
     }
     if (!opt.quiet)
       std::fprintf(stderr, "pass %4d %-19s obtuse %9lld -> %9lld  (%lld/%lld)  %8.2f s\n", state.operator_pass,
-                   operator_name(pass.op), static_cast<long long>(pass.obtuse_before),
+                   schedule->patch_chooser() ? "per-patch" : operator_name(pass.op),
+                   static_cast<long long>(pass.obtuse_before),
                    static_cast<long long>(pass.obtuse_after), static_cast<long long>(pass.counters.successes),
                    static_cast<long long>(pass.counters.attempts),
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());

@@ -3,7 +3,8 @@
 // "all") of the seed report's seven configurations, writes the policy of the
 // best run, the learning curves as CSV and a plot of them as SVG.
 // `--algo per-patch` trains the per-patch scheduler instead (rl/patch_trainer.h;
-// --steps counts engine passes, --cost the work cost per thousand darts).
+// --steps counts engine passes, --cost the work cost per thousand darts,
+// --balance-cost the cost of spending the vertex budget).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -61,7 +62,9 @@ std::string policy_path(const std::string& output, const std::string& algorithm,
 }
 
 // `--algo per-patch`: the contextual-bandit trainer of the per-patch
-// scheduler; its curve is the mean reward per attempt, per pass.
+// scheduler; its curves are, per bin of passes, the mean reward and the
+// success rate per attempt, and the fraction of the episodes ending in the
+// bin that reached zero obtuse.
 int train_per_patch_command(const rl::PatchTrainOptions& opt,
                             std::shared_ptr<const std::vector<rl::TrainingMesh>> meshes, const std::string& output,
                             const std::string& curves_path, const std::string& plot_path, int64_t bin, bool quiet) {
@@ -72,25 +75,37 @@ int train_per_patch_command(const rl::PatchTrainOptions& opt,
   std::printf("per-patch: %d run(s) of %lld passes in %.1f s, %lld episodes, %lld solved, %lld samples; best run %d -> %s\n",
               opt.runs, static_cast<long long>(opt.steps), r.seconds, static_cast<long long>(r.episodes),
               static_cast<long long>(r.solved), static_cast<long long>(r.samples), r.best_run, output.c_str());
-  std::string csv = "pass,per-patch\n";
-  rl::Series series;
-  series.label = "per-patch";
+  std::string csv = "pass,reward_per_attempt,success_per_attempt,episodes_ended,episodes_solved\n";
+  std::vector<rl::Series> series(2);
+  series[0].label = "success rate per attempt";
+  series[1].label = "episodes solved (fraction of those ending in the bin)";
   const std::size_t n = r.curve.size(), width = static_cast<std::size_t>(bin);
   const std::size_t bins = std::max<std::size_t>(1, n / width);
   for (std::size_t b = 0; b < bins; ++b) {
     const std::size_t lo = b * width, hi = b + 1 == bins ? n : lo + width;
-    double sum = 0;
-    for (std::size_t i = lo; i < hi; ++i) sum += r.curve[i];
-    const double mean = sum / static_cast<double>(std::max<std::size_t>(1, hi - lo));
-    char line[64];
-    std::snprintf(line, sizeof line, "%zu,%.5f\n", hi, mean);
+    rl::PatchTrainResult::PassPoint sum;
+    for (std::size_t i = lo; i < hi; ++i) {
+      sum.reward += r.curve[i].reward;
+      sum.successes += r.curve[i].successes;
+      sum.attempts += r.curve[i].attempts;
+      sum.episodes_ended += r.curve[i].episodes_ended;
+      sum.episodes_solved += r.curve[i].episodes_solved;
+    }
+    const double attempts = static_cast<double>(std::max<int64_t>(1, sum.attempts));
+    const double success = static_cast<double>(sum.successes) / attempts;
+    const double solved = static_cast<double>(sum.episodes_solved) / static_cast<double>(std::max<int64_t>(1, sum.episodes_ended));
+    char line[128];
+    std::snprintf(line, sizeof line, "%zu,%.5f,%.5f,%lld,%lld\n", hi, sum.reward / attempts, success,
+                  static_cast<long long>(sum.episodes_ended), static_cast<long long>(sum.episodes_solved));
     csv += line;
-    series.x.push_back(static_cast<double>(hi));
-    series.y.push_back(mean);
+    series[0].x.push_back(static_cast<double>(hi));
+    series[0].y.push_back(success);
+    series[1].x.push_back(static_cast<double>(hi));
+    series[1].y.push_back(solved);
   }
   write_text_atomically(curves_path, csv);
-  write_text_atomically(plot_path, rl::line_chart_svg({series}, "Per-patch scheduler: mean reward per attempt",
-                                                      "engine passes", "reward per attempt (binned)"));
+  write_text_atomically(plot_path, rl::line_chart_svg(series, "Per-patch scheduler during training (with exploration)",
+                                                      "engine passes", "fraction (binned)"));
   std::printf("curves: %s, plot: %s\n", curves_path.c_str(), plot_path.c_str());
   return 0;
 }
@@ -101,7 +116,7 @@ int train_command(int argc, char** argv) {
   Arguments args(argc, argv, 2,
                  {"algo", "meshes", "steps", "runs", "seed", "output", "curves", "plot", "batch", "lr", "lambda",
                   "gamma", "epsilon", "temperature", "budget-per-vertex", "min-budget", "max-budget", "bin",
-                  "time-limit", "threads", "cost"},
+                  "time-limit", "threads", "cost", "balance-cost"},
                  {"quiet"});
   if (!args.positional().empty()) throw InputError("train takes no positional argument: use --meshes DIR|FILES");
   const std::string output = args.text("output", "");
@@ -144,6 +159,7 @@ int train_command(int argc, char** argv) {
     popt.learning_rate = args.number("lr", popt.learning_rate, 0.0, 10.0);
     popt.epsilon = args.number("epsilon", popt.epsilon, 0.0, 1.0);
     popt.cost_per_kilodart = args.number("cost", popt.cost_per_kilodart, 0.0, 1e3);
+    popt.balance_cost = args.number("balance-cost", popt.balance_cost, 0.0, 1e3);
     return train_per_patch_command(popt, meshes, output, curves_path, plot_path,
                                    bin > 0 ? bin : std::max<int64_t>(1, opt.steps / 40), quiet);
   }
