@@ -4,7 +4,7 @@
 # per-patch-balance.json), the selection between them on the training
 # meshes, and the held-out comparison with fixed, random, the global
 # actor-critic policy and the random per-patch control. Heavy: run it
-# alone, under nice (about 5 + 5 + 1 + 6 minutes on one core).
+# alone, under nice (about 5 + 5 + 1 + 6 + 10 minutes on one core).
 # Usage: bench/rl_per_patch.sh NINETY_BINARY OUT_DIR
 set -eu
 N=$1
@@ -19,3 +19,10 @@ nice -n 19 "$N" eval --schedules "$OUT/per-patch.json,$OUT/per-patch-balance.jso
   --seeds 2 --json "$OUT/select-train.json" | tee "$OUT/select-train.txt"
 nice -n 19 "$N" eval --schedules "fixed,random,$HERE/rl_policies/actor-critic.json,patch-random,$OUT/per-patch.json,$OUT/per-patch-balance.json" \
   --meshes "$OUT/sets/test" --seeds 8 --json "$OUT/eval-test.json" | tee "$OUT/eval-test.txt"
+# Training-seed replicates of per-patch (another 10 minutes).
+for s in 3 4; do
+  nice -n 19 "$N" train --algo per-patch --meshes "$OUT/sets/train" --steps 20000 --seed $s \
+    -o "$OUT/per-patch-seed$s.json" | tee "$OUT/train-per-patch-seed$s.txt"
+done
+nice -n 19 "$N" eval --schedules "$OUT/per-patch-seed3.json,$OUT/per-patch-seed4.json" \
+  --meshes "$OUT/sets/test" --seeds 8 --json "$OUT/eval-replicates.json" | tee "$OUT/eval-replicates.txt"
