@@ -109,6 +109,16 @@ int64_t Remesher::count_bad() const {
   return n;
 }
 
+void Remesher::mark_touched(const int32_t* begin, const int32_t* end) {
+  // Each vertex once: a large pass touches most vertices many times over.
+  for (const int32_t* v = begin; v != end; ++v) {
+    if (static_cast<std::size_t>(*v) >= vertex_marked_.size()) vertex_marked_.resize(static_cast<std::size_t>(*v) + 1, 0);
+    if (vertex_marked_[*v]) continue;
+    vertex_marked_[*v] = 1;
+    touched_.push_back(*v);
+  }
+}
+
 void Remesher::refresh_bad_faces(std::vector<int32_t>* touched_bad) {
   // Only a triangle with a moved vertex, or a new one, can have changed
   // status: those are the triangles around the touched vertices.
@@ -123,6 +133,7 @@ void Remesher::refresh_bad_faces(std::vector<int32_t>* touched_bad) {
   };
   std::vector<int32_t> corners;
   for (int32_t v : touched_) {
+    vertex_marked_[v] = 0;
     if (v >= mesh_.vertex_slots() || !mesh_.vertex_alive(v)) continue;
     mesh_.corners_around(v, corners);
     for (int32_t c : corners) consider(CornerMesh::face_of(c), kTouched);
@@ -185,7 +196,6 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
   }
   std::sort(bad.begin(), bad.end());
   result.obtuse_before = static_cast<int64_t>(bad.size());
-  touched_.clear();
 
   // More effort for the few survivors when rounds stop making progress.
   SamplerOptions sampler = options_.sampler;
@@ -391,7 +401,7 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
             for (const int32_t* v = coloring_.patch_begin(i); v != coloring_.patch_end(i); ++v)
               dirty_[*v] = dirty_generation_;
           // The patch holds every vertex the operator may have written.
-          if (o.changed) touched_.insert(touched_.end(), coloring_.patch_begin(i), coloring_.patch_end(i));
+          if (o.changed) mark_touched(coloring_.patch_begin(i), coloring_.patch_end(i));
         }
       }
       // Deferred and uncolored candidates go first next time, in their order.

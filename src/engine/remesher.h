@@ -65,6 +65,8 @@ class Remesher {
   // bad_faces_ after a sweep: the old set and the faces around touched_;
   // `touched_bad` (when given) gets the bad ones among the latter.
   void refresh_bad_faces(std::vector<int32_t>* touched_bad = nullptr);
+  // Adds the patch's vertices to touched_, each vertex once.
+  void mark_touched(const int32_t* begin, const int32_t* end);
   RemeshReport run_here(Schedule& schedule);
 
   RemeshOptions options_;
@@ -80,7 +82,8 @@ class Remesher {
   std::vector<uint32_t> dirty_;  // vertex slots touched by this coloring's edits
   uint32_t dirty_generation_ = 0;
   std::vector<int32_t> bad_faces_;  // every bad triangle, by slot
-  std::vector<int32_t> touched_;    // vertices this pass may have moved
+  std::vector<int32_t> touched_;    // vertices this sweep may have moved, each once
+  std::vector<uint8_t> vertex_marked_;  // 1 for the vertices in touched_
   std::vector<uint8_t> face_seen_;  // scratch of refresh_bad_faces
   std::unique_ptr<tbb::global_control> parallelism_;
   std::unique_ptr<tbb::task_arena> arena_;
