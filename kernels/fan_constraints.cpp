@@ -49,7 +49,8 @@ FanConstraints::FanConstraints(const CornerMesh& mesh, const VoidRegion& region,
     g.a = position(mesh, region.ring[i]);
     g.b = position(mesh, region.ring[region.ring_next(i)]);
     g.e = g.b - g.a;
-    g.len = norm(g.e);
+    g.len2 = norm2(g.e);
+    g.len = std::sqrt(g.len2);
     g.inner = region.inner_normal[i];
     g.has_outer = region.outside[i] >= 0;
     g.outer = g.has_outer ? face_normal(mesh, CornerMesh::face_of(region.outside[i])) : Vec3{};
@@ -113,12 +114,12 @@ double FanConstraints::score_relaxed(Vec3 p) const {
     if (ln == 0) return kReject;
     if (dot(nrm, g.inner) < bounds_.cos_fold * ln) return kReject;
     if (g.has_outer && dot(nrm, g.outer) < std::min(g.old_crease_cos, bounds_.cos_crease) * ln) return kReject;
-    const Vec3 pts[3] = {g.a, g.b, p};
-    double cosines[3];
-    for (int k = 0; k < 3; ++k) {
-      Vec3 u = pts[(k + 1) % 3] - pts[k], v = pts[(k + 2) % 3] - pts[k];
-      cosines[k] = dot(u, v) / std::sqrt(norm2(u) * norm2(v));
-    }
+    // The three cosines (at a, b, p), sharing the squared side lengths;
+    // the same operations, so the same bits, as one formula per corner.
+    const Vec3 pa = p - g.a, pb = p - g.b, ab = g.a - g.b, ap = g.a - p, bp = g.b - p;
+    const double l_e = g.len2, l_pa = norm2(pa), l_pb = norm2(pb);
+    const double cosines[3] = {dot(g.e, pa) / std::sqrt(l_e * l_pa), dot(pb, ab) / std::sqrt(l_pb * l_e),
+                               dot(ap, bp) / std::sqrt(l_pa * l_pb)};
     const double c_small = std::max({cosines[0], cosines[1], cosines[2]});
     const double c_large = std::min({cosines[0], cosines[1], cosines[2]});
     if (c_small > cmin) return kReject;

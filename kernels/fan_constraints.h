@@ -74,7 +74,7 @@ class FanConstraints {
   // normal on it, outer the normal of the triangle outside (if any).
   struct RingEdge {
     Vec3 a, b, e, inner, outer;
-    double len = 0, old_crease_cos = 1;
+    double len = 0, len2 = 0, old_crease_cos = 1;
     bool has_outer = false;
   };
   std::vector<RingEdge> edges_;  // one allocation per void
