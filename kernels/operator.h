@@ -93,6 +93,12 @@ bool flip_then_relocate(OperatorContext& ctx, int32_t t, RandomStream& rng, int 
 // `tries_per_neighbour` times per neighbour; kept only when the two stars'
 // bad triangles strictly drop. See assisted_relocation.cpp.
 bool assisted_relocation(OperatorContext& ctx, int32_t t, int tries_per_neighbour, RandomStream& rng);
+// For a bad triangle t that resists: move one of its interior vertices
+// together with the interior vertices within `depth` edges of it, in small
+// steps on the input surface, until their stars' angles are under the bound;
+// kept only when the touched triangles' bad count strictly drops and none
+// gets worse, else every position is restored. See joint_relocation.cpp.
+bool joint_relocation(OperatorContext& ctx, int32_t t, int depth, RandomStream& rng);
 // The parts, for flip-then-relocate: the triangles with a vertex within two
 // edges of v (all that moving v or a neighbour of it can change); the bad
 // ones among `faces`; and the assisted relocation of v itself, kept when the

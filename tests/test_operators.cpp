@@ -3,6 +3,8 @@
 // bounds, and where no sample can exist it fails leaving the mesh
 // bit-identical.
 #include <catch2/catch.hpp>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 
@@ -24,6 +26,17 @@ struct Bench {
   explicit Bench(FlatMesh f, double min_angle = 0.0) : flat(std::move(f)), surface(new SurfaceIndex(flat)) {
     mesh = CornerMesh::from_flat(flat);
     track.init(mesh, *surface);
+    bounds.max_angle = 90;
+    bounds.min_angle = min_angle;
+    bounds.finalize();
+  }
+  // A working mesh `f` whose vertices lie on the separate input surface `input`.
+  // Its boundary lies inside the input surface, on no input boundary
+  // segment, so its boundary vertices never move (BoundaryTrack::init
+  // would take the working mesh for the input).
+  Bench(const FlatMesh& f, FlatMesh input, double min_angle) : flat(std::move(input)), surface(new SurfaceIndex(flat)) {
+    mesh = CornerMesh::from_flat(f);
+    track.segment_of_vertex.assign(static_cast<std::size_t>(mesh.vertex_slots()), -1);
     bounds.max_angle = 90;
     bounds.min_angle = min_angle;
     bounds.finalize();
@@ -76,6 +89,57 @@ FlatMesh four_valent_centre_inside() {
         m.add_face(a, d, c);
       }
     }
+  return m;
+}
+
+// A low square pyramid z = -0.15 (|x| + |y|) over [-3, 3]^2, as a fine grid
+// of spacing 0.25: the input surface of the joint relocation tests. Near its
+// apex a 4-valent vertex's apex angles sum to about 355 degrees, so it can
+// be non-obtuse there, but only while its link's diagonals stay nearly
+// perpendicular.
+double pyramid_height(double x, double y) { return -0.15 * (std::fabs(x) + std::fabs(y)); }
+FlatMesh pyramid_surface() {
+  FlatMesh m;
+  const int n = 25;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = -3 + 0.25 * i, y = -3 + 0.25 * j;
+      m.add_vertex(x, y, pyramid_height(x, y));
+    }
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const int32_t a = n * j + i, b = a + 1, c = a + n, d = a + n + 1;
+      m.add_face(a, b, d);
+      m.add_face(a, d, c);
+    }
+  return m;
+}
+
+// The 5 x 5 unit grid centred on the pyramid's apex, each cell split by the
+// diagonal that keeps its right angles acute on the pyramid's faces; the
+// centre (12) is 4-valent. Two of its link vertices are pushed half a cell
+// along the grid (to nodes of the surface), 13 up and 7 left: the link's
+// diagonals then cross at about 62 degrees, the centre's best lone position
+// leaves an angle of 105 degrees (grid search), and no lone relocation of a
+// vertex of the centre's obtuse triangle (7, 12, 13) succeeds.
+FlatMesh skewed_four_valent_on_pyramid() {
+  FlatMesh m;
+  for (int j = 0; j < 5; ++j)
+    for (int i = 0; i < 5; ++i) m.add_vertex(i - 2.0, j - 2.0, 0);
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const int32_t a = 5 * j + i, b = a + 1, c = a + 5, d = a + 6;
+      if ((i - 1.5) * (j - 1.5) > 0) {
+        m.add_face(a, b, c);
+        m.add_face(b, d, c);
+      } else {
+        m.add_face(a, b, d);
+        m.add_face(a, d, c);
+      }
+    }
+  m.y[13] += 0.5;
+  m.x[7] -= 0.5;
+  for (std::size_t v = 0; v < m.num_vertices(); ++v) m.z[v] = pyramid_height(m.x[v], m.y[v]);
   return m;
 }
 
@@ -312,4 +376,82 @@ TEST_CASE("operators: a boundary vertex slides along the boundary, corners stay"
   test::Snapshot before(b.mesh);
   CHECK_FALSE(relocate_vertex(ctx, 0, AcceptMode::Strict, rng));
   CHECK(before.same_as(b.mesh));
+}
+
+TEST_CASE("operators: joint relocation repairs a 4-valent vertex that no lone relocation can", "[operators]") {
+  Bench b(skewed_four_valent_on_pyramid(), pyramid_surface(), 0.0);
+  const int64_t before = bad_count(b.mesh, 0.0);
+  REQUIRE(before > 0);
+  REQUIRE(b.mesh.valence(12) == 4);
+  auto ctx = b.context();
+  // The obtuse triangle (7, 12, 13) at the centre.
+  int32_t bad = -1;
+  for (int32_t t = 0; t < b.mesh.face_slots() && bad < 0; ++t) {
+    std::array<int32_t, 3> v{b.mesh.V[3 * t], b.mesh.V[3 * t + 1], b.mesh.V[3 * t + 2]};
+    std::sort(v.begin(), v.end());
+    if (v == std::array<int32_t, 3>{7, 12, 13}) bad = t;
+  }
+  REQUIRE(bad >= 0);
+  REQUIRE(is_bad_triangle(position(b.mesh, 7), position(b.mesh, 12), position(b.mesh, 13), 0.0));
+  for (int32_t v : {7, 12, 13}) {
+    test::Snapshot untouched(b.mesh);
+    RandomStream rng(1, static_cast<uint64_t>(v));
+    INFO("lone relocation of " << v);
+    CHECK_FALSE(relocate_vertex(ctx, v, AcceptMode::Strict, rng));
+    CHECK(untouched.same_as(b.mesh));
+  }
+  // Every seed commits a strict improvement; some clear the mesh.
+  int cleared = 0;
+  for (uint64_t seed = 0; seed < 4; ++seed) {
+    Bench run(skewed_four_valent_on_pyramid(), pyramid_surface(), 0.0);
+    auto c = run.context();
+    RandomStream rng(seed, 1);
+    REQUIRE(joint_relocation(c, bad, 1, rng));
+    CHECK(check_corner_mesh(run.mesh).empty());
+    const int64_t after = bad_count(run.mesh, 0.0);
+    CHECK(after < before);
+    cleared += after == 0;
+    CHECK(run.mesh.valence(12) == 4);  // no topology change
+    CHECK(run.mesh.live_faces() == 32);
+    for (int32_t v = 0; v < run.mesh.vertex_slots(); ++v)
+      CHECK(run.surface->closest_point(position(run.mesh, v)).distance < 1e-12);  // on the pyramid
+  }
+  CHECK(cleared > 0);
+}
+
+TEST_CASE("operators: a failed joint relocation leaves the mesh bit-identical", "[operators]") {
+  {
+    // Planar: a 4-valent vertex's apex angles sum to exactly 360 degrees, so
+    // no move of it and its ring can bring all four under the bound. With
+    // the centre pushed along a diagonal exactly one of its triangles is
+    // obtuse (the grid's right angles are not), so the count cannot drop:
+    // every attempt searches, fails and restores every position.
+    FlatMesh f = four_valent_centre_inside();
+    f.x[12] = 2.1;
+    f.y[12] = 2.1;
+    for (int depth : {1, 2}) {
+      Bench b(f);
+      REQUIRE(bad_count(b.mesh, 0.0) == 1);
+      auto ctx = b.context();
+      for (int32_t t = 0; t < b.mesh.face_slots(); ++t) {
+        test::Snapshot before(b.mesh);
+        RandomStream rng(4, static_cast<uint64_t>(t));
+        CHECK_FALSE(joint_relocation(ctx, t, depth, rng));
+        CHECK(before.same_as(b.mesh));
+      }
+      CHECK(ctx.darts > 0);  // it did search
+    }
+  }
+  {
+    // The pyramid configuration with a 59 degree floor: every triangle there
+    // is below it, so none may change.
+    Bench b(skewed_four_valent_on_pyramid(), pyramid_surface(), 59.0);
+    auto ctx = b.context();
+    for (int32_t t = 0; t < b.mesh.face_slots(); ++t) {
+      test::Snapshot before(b.mesh);
+      RandomStream rng(3, static_cast<uint64_t>(t));
+      CHECK_FALSE(joint_relocation(ctx, t, 2, rng));
+      CHECK(before.same_as(b.mesh));
+    }
+  }
 }

@@ -42,16 +42,20 @@ struct Stats {
 };
 
 // The moves checked: the five operators, then the engine's escapes for
-// triangles that resist them (flip-then-relocate, assisted relocation).
-constexpr int kMoves = kOperatorCount + 2;
+// triangles that resist them (flip-then-relocate, assisted relocation, joint
+// relocation of a vertex with its one-ring and with its two-ring).
+constexpr int kMoves = kOperatorCount + 4;
 const char* move_name(int move) {
   if (move < kOperatorCount) return operator_name(static_cast<Operator>(move));
-  return move == kOperatorCount ? "flip_then_relocate" : "assisted_relocation";
+  if (move == kOperatorCount) return "flip_then_relocate";
+  if (move == kOperatorCount + 1) return "assisted_relocation";
+  return move == kOperatorCount + 2 ? "joint_relocation (depth 1)" : "joint_relocation (depth 2)";
 }
 bool apply_move(int move, OperatorContext& ctx, int32_t t, RandomStream& rng) {
   if (move < kOperatorCount) return apply_operator(static_cast<Operator>(move), ctx, t, rng);
   if (move == kOperatorCount) return flip_then_relocate(ctx, t, rng);
-  return assisted_relocation(ctx, t, 4, rng);
+  if (move == kOperatorCount + 1) return assisted_relocation(ctx, t, 4, rng);
+  return joint_relocation(ctx, t, move - kOperatorCount - 1, rng);
 }
 
 // Runs `rounds` rounds of every move over every bad triangle, with every

@@ -286,6 +286,9 @@ PassResult Remesher::run_pass_here(Operator op) {
             ctx.mode = AcceptMode::Strict;
             ok = assisted_relocation(ctx, t, options_.assisted_tries, rng);
           }
+          // Rigid vertices (4-valent, nearly right-angled): move the vertex
+          // and its neighbours together (reach: shake_rings + 1, as shaking).
+          if (!ok && shake && mesh_.face_alive(t)) ok = joint_relocation(ctx, t, shake_rings, rng);
           bool shaken = false;
           if (!ok && shake && mesh_.face_alive(t)) {
             shaken = true;
