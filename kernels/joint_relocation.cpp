@@ -48,7 +48,10 @@ constexpr double kInfeasible = std::numeric_limits<double>::infinity();
 // for the projection's small error.
 constexpr double kTargetSlack = 0.02;
 constexpr int kDirections = 8;
-constexpr int kMaxSweeps = 48;
+// Budget: most searches that succeed do so within 16 sweeps (hemisphere and
+// blobs runs); one that found its best positions stops a few sweeps after.
+constexpr int kMaxSweeps = 32;
+constexpr int kSweepsAfterBest = 4;
 
 void set_position(CornerMesh& mesh, int32_t v, Vec3 p) {
   mesh.x[v] = p.x;
@@ -305,7 +308,9 @@ bool joint_vertex(OperatorContext& ctx, int32_t v, int depth, RandomStream& rng)
   // The best positions the contract allows: fewest bad triangles left.
   int32_t best_bad = problem.bad_before();
   std::vector<Vec3> best_positions;
+  int best_sweep = 0;
   for (int sweep = 0; sweep < kMaxSweeps && best_bad > 0; ++sweep) {
+    if (!best_positions.empty() && sweep - best_sweep > kSweepsAfterBest) break;
     bool any = false;
     for (std::size_t k = 0; k < n; ++k) {
       if (step[k] < floor_step[k]) continue;
@@ -349,10 +354,14 @@ bool joint_vertex(OperatorContext& ctx, int32_t v, int depth, RandomStream& rng)
     if (bad >= 0 && bad < best_bad) {
       best_bad = bad;
       best_positions = problem.positions();
+      best_sweep = sweep;
     }
     if (!any) break;
-    // No progress worth the cost: a third of the way through and barely down.
-    if (sweep == kMaxSweeps / 3 && best_positions.empty() && problem.total() > 0.9 * start_total) break;
+    // No progress worth the cost: a quarter of the way through and barely
+    // down, or half of the way and not even halved.
+    if (best_positions.empty() && ((sweep == kMaxSweeps / 4 && problem.total() > 0.9 * start_total) ||
+                                   (sweep == kMaxSweeps / 2 && problem.total() > 0.5 * start_total)))
+      break;
   }
   if (best_positions.empty()) {
     problem.restore();
