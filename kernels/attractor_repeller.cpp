@@ -34,8 +34,9 @@ void restore(CornerMesh& mesh, const std::vector<SavedPosition>& saved) {
 }
 
 // Moves each interior ring vertex toward (`toward` > 0) or away from the
-// centre by a non-worsening relocation, aiming at `toward` of the distance;
-// returns the old positions of the vertices that moved.
+// centre by a non-worsening move, aiming at `toward` of the distance: first
+// straight toward that point (pull_vertex), else by a dart-thrown
+// relocation; returns the old positions of the vertices that moved.
 std::vector<SavedPosition> move_ring(OperatorContext& ctx, const VoidRegion& region, double toward,
                                      RandomStream& rng) {
   std::vector<SavedPosition> saved;
@@ -53,7 +54,8 @@ std::vector<SavedPosition> move_ring(OperatorContext& ctx, const VoidRegion& reg
       if (toward > 0 ? d >= old_d : d <= old_d) return -std::numeric_limits<double>::infinity();
       return -norm(p - target);
     };
-    if (relocate_vertex(ctx, b, AcceptMode::NonWorsening, rng, prefer)) saved.push_back({b, pb});
+    if (pull_vertex(ctx, b, target, prefer) || relocate_vertex(ctx, b, AcceptMode::NonWorsening, rng, prefer))
+      saved.push_back({b, pb});
   }
   return saved;
 }

@@ -60,6 +60,11 @@ bool apply_operator(Operator op, OperatorContext& ctx, int32_t t, RandomStream& 
 // The building blocks, exposed for the composite operators and the tests.
 bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStream& rng,
                      const Preference& preference = nullptr);
+// A non-worsening move of interior vertex v toward `target`: the farthest
+// of 1, 1/2, 1/4, 1/8 of the way there (projected on the input surface)
+// that `preference` does not refuse. No darts: the attractor and repeller
+// pull a whole ring this way before each resample.
+bool pull_vertex(OperatorContext& ctx, int32_t v, Vec3 target, const Preference& preference);
 bool eject_edge(OperatorContext& ctx, int32_t u, int32_t v, AcceptMode mode, RandomStream& rng);
 bool inject_into(OperatorContext& ctx, const std::vector<int32_t>& faces, AcceptMode mode, RandomStream& rng);
 // A new vertex on a boundary edge (a, b) of the void `faces` / of triangle t.

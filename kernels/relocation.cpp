@@ -93,4 +93,27 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
   return true;
 }
 
+bool pull_vertex(OperatorContext& ctx, int32_t v, Vec3 target, const Preference& preference) {
+  CornerMesh& mesh = ctx.mesh;
+  if (mesh.is_boundary_vertex(v)) return false;
+  std::vector<int32_t> star;
+  vertex_star(mesh, v, star);
+  VoidRegion region;
+  if (!build_closed_void(mesh, star, region) || region.interior.size() != 1) return false;
+  FanConstraints fan(mesh, region, ctx.bounds, AcceptMode::NonWorsening);
+  const Vec3 from = position(mesh, v);
+  // The farthest of a few steps toward the target, each projected on the
+  // input surface, that makes nothing worse.
+  for (double step : {1.0, 0.5, 0.25, 0.125}) {
+    const Vec3 q = ctx.surface.closest_point(from + step * (target - from)).point;
+    ++ctx.darts;
+    if (!std::isfinite(fan.score(q)) || !std::isfinite(preference(q))) continue;
+    mesh.x[v] = q.x;
+    mesh.y[v] = q.y;
+    mesh.z[v] = q.z;
+    return true;
+  }
+  return false;
+}
+
 }  // namespace ninety
