@@ -3,6 +3,7 @@
 // bounds, and where no sample can exist it fails leaving the mesh
 // bit-identical.
 #include <catch2/catch.hpp>
+#include <limits>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -170,6 +171,48 @@ TEST_CASE("operators: relocation of a right-angled 4-valent vertex fails and cha
   CHECK_FALSE(relocate_vertex(ctx, 4, AcceptMode::Strict, rng));
   CHECK(before.same_as(b.mesh));
   CHECK(ctx.darts > 0);  // it did try
+}
+
+TEST_CASE("operators: a pull steps straight to an acceptable target", "[operators]") {
+  FlatMesh f = test::triangle_lattice(7, 7);
+  const int32_t v = 3 * 7 + 3;
+  const Vec3 home{f.x[v], f.y[v], f.z[v]};
+  f.x[v] += 0.42;
+  f.y[v] += 0.12;
+  Bench b(f);
+  const int64_t before = bad_count(b.mesh, b.bounds.cos_max);
+  auto ctx = b.context();
+  REQUIRE(pull_vertex(ctx, v, home, [](Vec3) { return 0.0; }));
+  // The whole step is acceptable: the vertex lands on the target itself.
+  CHECK(position(b.mesh, v).x == home.x);
+  CHECK(position(b.mesh, v).y == home.y);
+  CHECK(b.mesh.z[v] == 0.0);
+  CHECK(bad_count(b.mesh, b.bounds.cos_max) <= before);
+  CHECK(check_corner_mesh(b.mesh).empty());
+}
+
+TEST_CASE("operators: a pull that would make things worse, or is refused, changes nothing", "[operators]") {
+  {
+    // Any move of the right-angled 4-valent centre makes an apex angle obtuse.
+    Bench b(four_valent_centre());
+    test::Snapshot before(b.mesh);
+    auto ctx = b.context();
+    CHECK_FALSE(pull_vertex(ctx, 4, position(b.mesh, 4) + Vec3{0.2, 0.1, 0}, [](Vec3) { return 0.0; }));
+    CHECK(before.same_as(b.mesh));
+  }
+  {
+    FlatMesh f = test::triangle_lattice(7, 7);
+    const int32_t v = 3 * 7 + 3;
+    const Vec3 home{f.x[v], f.y[v], f.z[v]};
+    f.x[v] += 0.42;
+    Bench b(f);
+    test::Snapshot before(b.mesh);
+    auto ctx = b.context();
+    const double refuse = -std::numeric_limits<double>::infinity();
+    CHECK_FALSE(pull_vertex(ctx, v, home, [&](Vec3) { return refuse; }));
+    CHECK(before.same_as(b.mesh));
+    CHECK(ctx.darts == 4);  // the four steps were tried
+  }
 }
 
 TEST_CASE("operators: ejection merges two vertices into one", "[operators]") {
