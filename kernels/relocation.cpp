@@ -16,6 +16,13 @@ namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
+// The void of an interior vertex: its star, with v the only vertex inside.
+bool interior_star_void(const CornerMesh& mesh, int32_t v, VoidRegion& region) {
+  std::vector<int32_t> star;
+  vertex_star(mesh, v, star);
+  return build_closed_void(mesh, star, region) && region.interior.size() == 1;
+}
+
 bool relocate_boundary_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStream& rng,
                               const Preference& preference) {
   CornerMesh& mesh = ctx.mesh;
@@ -68,10 +75,8 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
                      const Preference& preference) {
   CornerMesh& mesh = ctx.mesh;
   if (mesh.is_boundary_vertex(v)) return relocate_boundary_vertex(ctx, v, mode, rng, preference);
-  std::vector<int32_t> star;
-  vertex_star(mesh, v, star);
   VoidRegion region;
-  if (!build_closed_void(mesh, star, region) || region.interior.size() != 1) return false;
+  if (!interior_star_void(mesh, v, region)) return false;
   FanConstraints fan(mesh, region, ctx.bounds, mode);
   SampleDomain domain;
   surface_domain(ctx.surface, fan.center(), fan.radius(), fan.mean_normal(), domain);
@@ -96,10 +101,8 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
 bool pull_vertex(OperatorContext& ctx, int32_t v, Vec3 target, const Preference& preference) {
   CornerMesh& mesh = ctx.mesh;
   if (mesh.is_boundary_vertex(v)) return false;
-  std::vector<int32_t> star;
-  vertex_star(mesh, v, star);
   VoidRegion region;
-  if (!build_closed_void(mesh, star, region) || region.interior.size() != 1) return false;
+  if (!interior_star_void(mesh, v, region)) return false;
   FanConstraints fan(mesh, region, ctx.bounds, AcceptMode::NonWorsening);
   const Vec3 from = position(mesh, v);
   // The farthest of a few steps toward the target, each projected on the

@@ -31,19 +31,28 @@ double smallest_cosine(const CornerMesh& mesh, int32_t t) {
 }
 }  // namespace
 
-QualitySummary summarize(const CornerMesh& mesh, double max_angle) {
-  // Fixed blocks in parallel, joined in block order: min, max and counts
-  // come out the same with any thread count.
+// Runs body(first, last) over fixed blocks of face slots in parallel and
+// returns one result per block, in block order: joined in that order, the
+// result is the same with any thread count.
+template <class Part, class Body>
+std::vector<Part> over_face_blocks(const CornerMesh& mesh, const Body& body) {
   constexpr int32_t kBlock = 1 << 14;
   const int32_t slots = mesh.face_slots();
   const int32_t blocks = (slots + kBlock - 1) / kBlock;
-  std::vector<QualitySummary> parts(static_cast<std::size_t>(blocks));
-  const double cos_max = cos_degrees(max_angle);
+  std::vector<Part> parts(static_cast<std::size_t>(blocks));
   tbb::parallel_for(0, blocks, [&](int32_t b) {
-    QualitySummary& part = parts[static_cast<std::size_t>(b)];
+    parts[static_cast<std::size_t>(b)] = body(b * kBlock, std::min(slots, (b + 1) * kBlock));
+  });
+  return parts;
+}
+
+QualitySummary summarize(const CornerMesh& mesh, double max_angle) {
+  const double cos_max = cos_degrees(max_angle);
+  const auto parts = over_face_blocks<QualitySummary>(mesh, [&](int32_t first, int32_t last) {
+    QualitySummary part;
     part.min_angle = 180;
     part.max_angle = 0;
-    for (int32_t t = b * kBlock; t < std::min(slots, (b + 1) * kBlock); ++t) {
+    for (int32_t t = first; t < last; ++t) {
       if (!mesh.face_alive(t)) continue;
       Vec3 a = corner_position(mesh, 3 * t), p = corner_position(mesh, 3 * t + 1), c = corner_position(mesh, 3 * t + 2);
       double ang[3];
@@ -52,6 +61,7 @@ QualitySummary summarize(const CornerMesh& mesh, double max_angle) {
       part.max_angle = std::max({part.max_angle, ang[0], ang[1], ang[2]});
       if (is_bad_triangle(a, p, c, cos_max)) ++part.obtuse;
     }
+    return part;
   });
   QualitySummary s;
   s.vertices = mesh.live_vertices();
@@ -67,14 +77,12 @@ QualitySummary summarize(const CornerMesh& mesh, double max_angle) {
 }
 
 std::vector<int32_t> bad_face_slots(const CornerMesh& mesh, double max_angle) {
-  constexpr int32_t kBlock = 1 << 14;
-  const int32_t slots = mesh.face_slots();
-  const int32_t blocks = (slots + kBlock - 1) / kBlock;
-  std::vector<std::vector<int32_t>> parts(static_cast<std::size_t>(blocks));
   const double cos_bad = cos_degrees(max_angle);
-  tbb::parallel_for(0, blocks, [&](int32_t b) {
-    for (int32_t t = b * kBlock; t < std::min(slots, (b + 1) * kBlock); ++t)
-      if (mesh.face_alive(t) && smallest_cosine(mesh, t) < cos_bad) parts[static_cast<std::size_t>(b)].push_back(t);
+  const auto parts = over_face_blocks<std::vector<int32_t>>(mesh, [&](int32_t first, int32_t last) {
+    std::vector<int32_t> part;
+    for (int32_t t = first; t < last; ++t)
+      if (mesh.face_alive(t) && smallest_cosine(mesh, t) < cos_bad) part.push_back(t);
+    return part;
   });
   std::vector<int32_t> bad;
   for (const auto& part : parts) bad.insert(bad.end(), part.begin(), part.end());
