@@ -22,6 +22,9 @@ struct RemeshOptions {
   int stuck_rounds_before_flipping = 1;  // rounds without progress before flip-then-relocate
   int stuck_rounds_before_relaxing = 2;  // rounds without progress before partial-improvement mode
   int stuck_rounds_before_shaking = 4;   // then assisted relocations and random non-worsening moves around survivors
+  // A triangle that has failed this many attempts gets one more effort level
+  // than the round's, on its own (0: the round's effort for all).
+  int failures_per_effort = 5;
   int assisted_tries = 6;  // moves tried per neighbour in an assisted relocation
   int sweeps_per_pass = 4;  // a pass retries what its own edits touched, at most this many sweeps in all
   double sweep_success_share = 0.1;  // ... while a sweep fixes at least this share of its attempts

@@ -182,6 +182,42 @@ int patch_rings(Operator op, bool wide, int shake_rings) {
   return rings;
 }
 
+int Remesher::top_effort() const {
+  return std::max({8, options_.stuck_rounds_before_flipping, options_.stuck_rounds_before_relaxing,
+                   options_.stuck_rounds_before_shaking + 3});
+}
+
+int Remesher::effort_for(int32_t t) const {
+  int e = state_.effort;
+  if (options_.failures_per_effort > 0) e = std::max(e, history_.failures(mesh_, t) / options_.failures_per_effort);
+  return std::min(e, top_effort());
+}
+
+EffortPlan Remesher::plan_for(int effort) const {
+  EffortPlan plan;
+  // More darts, refinement levels and successes, up to three doublings.
+  plan.sampler = options_.sampler;
+  const int boost = std::min(effort, 3);
+  plan.sampler.darts <<= boost;
+  plan.sampler.levels += boost;
+  plan.sampler.successes += boost;
+  plan.flip = effort >= options_.stuck_rounds_before_flipping;
+  plan.relax = effort >= options_.stuck_rounds_before_relaxing;
+  plan.shake = effort >= options_.stuck_rounds_before_shaking;
+  // The longer a triangle resists, the wider the shaken neighbourhood.
+  plan.shake_rings = effort >= options_.stuck_rounds_before_shaking + 3 ? 2 : 1;
+  plan.wide = effort >= 1;
+  // Stuck triangles sit on sharp features more often than not: allow the new
+  // triangles to turn further from the removed ones (never a flip).
+  plan.bounds = bounds_;
+  if (effort >= 3) {
+    plan.bounds.fold_angle = effort >= 8 ? 80.0 : 65.0;
+    plan.bounds.crease_angle = effort >= 8 ? 85.0 : 75.0;
+    plan.bounds.finalize();
+  }
+  return plan;
+}
+
 PassResult Remesher::run_pass(Operator op, PatchChooser* chooser) {
   PassResult result;
   arena_->execute([&] { result = run_pass_here(op, chooser); });
@@ -205,27 +241,10 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
   std::sort(bad.begin(), bad.end());
   result.obtuse_before = static_cast<int64_t>(bad.size());
 
-  // More effort for the few survivors when rounds stop making progress.
-  SamplerOptions sampler = options_.sampler;
-  const int boost = std::min(state_.effort, 3);
-  sampler.darts <<= boost;
-  sampler.levels += boost;
-  sampler.successes += boost;
-  const bool flip = state_.effort >= options_.stuck_rounds_before_flipping;
-  const bool relax = state_.effort >= options_.stuck_rounds_before_relaxing;
-  const bool shake = state_.effort >= options_.stuck_rounds_before_shaking;
-  // The longer a triangle resists, the wider the shaken neighbourhood.
-  const int shake_rings = state_.effort >= options_.stuck_rounds_before_shaking + 3 ? 2 : 1;
-  const bool wide = state_.effort >= 1;
-
-  // Stuck triangles sit on sharp features more often than not: allow the new
-  // triangles to turn further from the removed ones (never a flip).
-  AngleBounds bounds = bounds_;
-  if (state_.effort >= 3) {
-    bounds.fold_angle = state_.effort >= 8 ? 80.0 : 65.0;
-    bounds.crease_angle = state_.effort >= 8 ? 85.0 : 75.0;
-    bounds.finalize();
-  }
+  // The effort each candidate gets: the round's, or more for a triangle
+  // that has failed a whole round of operators on its own (FailureHistory).
+  std::vector<EffortPlan> plans;
+  for (int e = 0; e <= top_effort(); ++e) plans.push_back(plan_for(e));
   const uint64_t pass_key = static_cast<uint64_t>(state_.operator_pass);
   // Keep the vertex count near the input's: a remesher that halves or
   // doubles the mesh has changed the user's resolution.
@@ -244,13 +263,16 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
   // whose patch an earlier class's topology edit touched waits for the next
   // coloring, as does one left without a color.
   // A flip-then-relocate writes triangles out to ring 2 and reads ring 3.
-  auto rings_of = [&](Operator o) { return std::max(patch_rings(o, wide, shake ? shake_rings : 0), flip ? 3 : 0); };
+  auto rings_of = [&](Operator o, const EffortPlan& plan) {
+    return std::max(patch_rings(o, plan.wide, plan.shake ? plan.shake_rings : 0), plan.flip ? 3 : 0);
+  };
   constexpr std::size_t kChunk = 1 << 18;
   std::vector<int32_t> pending;
   pending.reserve(bad.size());
   for (const auto& entry : bad) pending.push_back(entry.second);
   std::vector<int32_t> chunk, later, members;
-  std::vector<Operator> ops;  // per candidate of the chunk
+  std::vector<Operator> ops;      // per candidate of the chunk
+  std::vector<uint16_t> efforts;  // per candidate of the chunk
   struct Outcome {
     uint8_t ok = 0, edited = 0, changed = 0;
     int64_t darts = 0;
@@ -283,10 +305,12 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
       if (chunk.empty()) break;
       ops.assign(chunk.size(), op);
       if (chooser) chooser->choose(mesh_, chunk, ops);
-      // The widest patch any chosen operator needs.
-      int rings = rings_of(op);
-      if (chooser)
-        for (Operator o : ops) rings = std::max(rings, rings_of(o));
+      efforts.resize(chunk.size());
+      for (std::size_t i = 0; i < chunk.size(); ++i) efforts[i] = static_cast<uint16_t>(effort_for(chunk[i]));
+      // The widest patch any candidate needs (mixed radii would not keep
+      // patches of different reach apart).
+      int rings = 0;
+      for (std::size_t i = 0; i < chunk.size(); ++i) rings = std::max(rings, rings_of(ops[i], plans[efforts[i]]));
       coloring_.build(mesh_, chunk, rings);
       std::vector<uint8_t> deferred(chunk.size(), 0);
       if (++dirty_generation_ == 0) {
@@ -345,13 +369,16 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
           for (int32_t j = range.begin(); j < range.end(); ++j) {
             const int32_t t = chunk[members[j]];
             const Operator op_t = ops[static_cast<std::size_t>(members[j])];
+            const EffortPlan& plan = plans[efforts[static_cast<std::size_t>(members[j])]];
+            const bool flip = plan.flip, relax = plan.relax, shake = plan.shake;
+            const int shake_rings = plan.shake_rings;
             Outcome& o = outcomes[j];
             if (!mesh_.face_alive(t) || smallest_cosine(mesh_, t) >= cos_bad) continue;
             // A time limit is honoured inside a class too (a huge mesh's class
             // can take long); the patches skipped are simply not attempted.
             if (out_of_time()) continue;
             SlotAllocator slots(mesh_, {face_slots[2 * j], face_slots[2 * j + 1]}, {vertex_slots[j]});
-            OperatorContext ctx{mesh_, *surface_, boundary_, bounds, sampler, AcceptMode::Strict, wide, 0, &slots};
+            OperatorContext ctx{mesh_, *surface_, boundary_, plan.bounds, plan.sampler, AcceptMode::Strict, plan.wide, 0, &slots};
             RandomStream rng(options_.seed, sweep_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op_t));
             bool ok = apply_operator(op_t, ctx, t, rng);
             if (!ok && flip && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad)
@@ -405,6 +432,10 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
           result.counters.successes += o.ok;
           report_.darts += o.darts - 1;
           if (chooser) chooser->attempted(mesh_, i, ops[i], o.ok != 0, o.darts - 1);
+          if (o.ok)
+            history_.forget(chunk[i]);
+          else
+            history_.failed(mesh_, chunk[i]);
           mesh_.add_live(o.face_change, o.vertex_change);
           for (int32_t f : o.spare_faces) mesh_.return_dead_face(f);
           for (int32_t v : o.spare_vertices) mesh_.return_dead_vertex(v);
@@ -440,6 +471,7 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
     for (const auto& entry : order) pending.push_back(entry.second);
   }
   result.obtuse_after = static_cast<int64_t>(bad_faces_.size());
+  history_.prune(mesh_);
   for (int k = 0; k < kOperatorCount; ++k) {
     state_.counters[k].attempts += result.by_operator[k].attempts;
     state_.counters[k].successes += result.by_operator[k].successes;

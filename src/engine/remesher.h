@@ -12,6 +12,7 @@
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
 
+#include "engine/failure_history.h"
 #include "engine/patch_selection.h"
 #include "engine/remesh_options.h"
 #include "engine/schedule.h"
@@ -33,6 +34,14 @@ struct PassResult {
 QualitySummary summarize(const CornerMesh& mesh, double max_angle);
 // The slots of the live triangles with an angle above max_angle, in order.
 std::vector<int32_t> bad_face_slots(const CornerMesh& mesh, double max_angle);
+
+// What an attempt may do at a given effort (see Remesher::plan_for).
+struct EffortPlan {
+  SamplerOptions sampler;
+  AngleBounds bounds;
+  bool flip = false, relax = false, shake = false, wide = false;
+  int shake_rings = 1;
+};
 
 class Remesher {
  public:
@@ -58,9 +67,17 @@ class Remesher {
   // The bad triangles as the passes track them (equal to count_bad()).
   int64_t tracked_bad() const { return static_cast<int64_t>(bad_faces_.size()); }
   ScheduleState& state() { return state_; }
+  // The effort an attempt on bad triangle t gets now: the round's, or more
+  // when t has failed many attempts itself (RemeshOptions::failures_per_effort).
+  int effort_for(int32_t t) const;
+  const FailureHistory& failure_history() const { return history_; }
 
  private:
   bool out_of_time() const;
+  // The sampler budget, relaxations and escapes of an attempt at `effort`.
+  EffortPlan plan_for(int effort) const;
+  // Every escalation of plan_for is reached at this effort; higher plans the same.
+  int top_effort() const;
   PassResult run_pass_here(Operator op, PatchChooser* chooser);
   // bad_faces_ after a sweep: the old set and the faces around touched_;
   // `touched_bad` (when given) gets the bad ones among the latter.
@@ -85,6 +102,7 @@ class Remesher {
   std::vector<int32_t> touched_;    // vertices this sweep may have moved, each once
   std::vector<uint8_t> vertex_marked_;  // 1 for the vertices in touched_
   std::vector<uint8_t> face_seen_;  // scratch of refresh_bad_faces
+  FailureHistory history_;          // failed attempts per bad triangle
   std::unique_ptr<tbb::global_control> parallelism_;
   std::unique_ptr<tbb::task_arena> arena_;
 };
