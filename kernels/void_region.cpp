@@ -82,7 +82,7 @@ bool build_closed_void(const CornerMesh& mesh, const std::vector<int32_t>& faces
     int32_t removed = 0;
     for (int32_t t : faces)
       for (int j = 0; j < 3; ++j) removed += (mesh.V[3 * t + j] == b);
-    int32_t after = mesh.valence(b) - removed + 2;
+    int32_t after = mesh.valence(b, removed + 1) - removed + 2;
     if (after < 3 && !mesh.is_boundary_vertex(b)) return false;
   }
   return true;

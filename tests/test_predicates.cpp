@@ -168,3 +168,19 @@ TEST_CASE("predicates: the random stream is keyed and uniform", "[predicates]") 
   CHECK(differs);
   CHECK(sum / 10000 == Approx(0.5).margin(0.02));
 }
+
+TEST_CASE("predicates: valence counts the triangles at a vertex, capped on request", "[predicates]") {
+  // 4 x 4 lattice: interior vertices have 6 triangles, boundary ones 1 to 3.
+  const FlatMesh flat = test::triangle_lattice(4, 4);
+  const CornerMesh mesh = CornerMesh::from_flat(flat);
+  std::vector<int32_t> expected(static_cast<std::size_t>(mesh.vertex_slots()), 0);
+  for (int32_t c = 0; c < static_cast<int32_t>(mesh.V.size()); ++c) ++expected[static_cast<std::size_t>(mesh.V[c])];
+  std::vector<int32_t> corners;
+  for (int32_t v = 0; v < mesh.vertex_slots(); ++v) {
+    INFO("vertex " << v << (mesh.is_boundary_vertex(v) ? " (boundary)" : ""));
+    mesh.corners_around(v, corners);
+    CHECK(mesh.valence(v) == expected[static_cast<std::size_t>(v)]);
+    CHECK(static_cast<int32_t>(corners.size()) == expected[static_cast<std::size_t>(v)]);
+    for (int32_t cap = 1; cap <= 7; ++cap) CHECK(mesh.valence(v, cap) == std::min(cap, expected[static_cast<std::size_t>(v)]));
+  }
+}

@@ -106,22 +106,20 @@ bool CornerMesh::is_boundary_vertex(int32_t v) const {
   return false;
 }
 
-int32_t CornerMesh::valence(int32_t v) const {
+int32_t CornerMesh::valence(int32_t v, int32_t cap) const {
   // corners_around's walk, counting instead of collecting (no allocation:
-  // void building asks this of every ring vertex).
+  // void building asks this of every ring vertex). Counter-clockwise from
+  // the stored corner; only a boundary vertex needs the clockwise rest.
   const int32_t start = vertex_corner[v];
   if (start < 0) return 0;
-  int32_t first = start;
-  for (;;) {
-    int32_t c = swing_cw(first);
-    if (c < 0 || c == start) break;
-    first = c;
-  }
-  int32_t count = 0, c = first;
-  do {
+  int32_t count = 1;
+  for (int32_t c = swing_ccw(start); c != start && count < cap; c = swing_ccw(c)) {
+    if (c < 0) {
+      for (int32_t d = swing_cw(start); d >= 0 && count < cap; d = swing_cw(d)) ++count;
+      break;
+    }
     ++count;
-    c = swing_ccw(c);
-  } while (c >= 0 && c != first);
+  }
   return count;
 }
 
