@@ -10,20 +10,12 @@
 #include <array>
 #include <cmath>
 
+#include "kernels/edge_flip.h"
 #include "kernels/operator.h"
 
 namespace ninety {
 
-namespace {
-
-// What a flip overwrites, so that it can be undone exactly.
-struct FlipRecord {
-  int32_t t1 = -1, t2 = -1;
-  std::array<int32_t, 6> V{}, O{};
-  std::array<int32_t, 4> outside{}, vertices{}, vertex_corner{};
-};
-
-void undo(CornerMesh& mesh, const FlipRecord& r) {
+void undo_flip(CornerMesh& mesh, const FlipRecord& r) {
   for (int k = 0; k < 3; ++k) {
     mesh.V[3 * r.t1 + k] = r.V[k];
     mesh.O[3 * r.t1 + k] = r.O[k];
@@ -38,14 +30,11 @@ void undo(CornerMesh& mesh, const FlipRecord& r) {
   for (int k = 0; k < 4; ++k) mesh.vertex_corner[r.vertices[k]] = r.vertex_corner[k];
 }
 
+namespace {
 Vec3 unit_normal(Vec3 a, Vec3 b, Vec3 c) { return normalized(cross(b - a, c - a)); }
+}  // namespace
 
-// Flips the edge facing corner c of triangle (w, a, b) with its neighbour
-// (d, b, a) into (w, a, d), (d, b, w). Refuses a boundary edge, an edge whose
-// flip would duplicate the edge (w, d) or leave a vertex with fewer than
-// three triangles (two at a mesh boundary), and a flip that folds: each new
-// triangle must face within the fold bound of both old ones.
-bool flip_topology(CornerMesh& mesh, int32_t c, const AngleBounds& bounds, FlipRecord& record) {
+bool flip_edge(CornerMesh& mesh, int32_t c, const AngleBounds& bounds, FlipRecord& record) {
   const int32_t oc = mesh.O[c];
   if (oc < 0) return false;
   const int32_t t1 = CornerMesh::face_of(c), t2 = CornerMesh::face_of(oc);
@@ -100,8 +89,6 @@ bool flip_topology(CornerMesh& mesh, int32_t c, const AngleBounds& bounds, FlipR
   return true;
 }
 
-}  // namespace
-
 bool flip_then_relocate(OperatorContext& ctx, int32_t t, RandomStream& rng, int assist_tries) {
   CornerMesh& mesh = ctx.mesh;
   const double cos_bad = cos_degrees(ctx.bounds.max_angle);
@@ -124,13 +111,13 @@ bool flip_then_relocate(OperatorContext& ctx, int32_t t, RandomStream& rng, int 
     }
     for (int32_t k : corners) {
       FlipRecord record;
-      if (!flip_topology(mesh, k, ctx.bounds, record)) continue;
+      if (!flip_edge(mesh, k, ctx.bounds, record)) continue;
       if (relocate_vertex(ctx, v, AcceptMode::Strict, rng) ||
           (assist && assist_vertex(ctx, v, watched, bad_before, assist_tries, rng))) {
         if (ctx.slots) ctx.slots->mark_edited();
         return true;
       }
-      undo(mesh, record);
+      undo_flip(mesh, record);
     }
   }
   return false;

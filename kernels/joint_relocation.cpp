@@ -294,10 +294,13 @@ std::vector<int32_t> movable_around(const CornerMesh& mesh, int32_t v, int depth
   return out;
 }
 
-bool joint_vertex(OperatorContext& ctx, int32_t v, int depth, RandomStream& rng) {
+// The pattern search (see the header): `verdict()` is the number of bad
+// triangles the current positions leave, or -1 when they may not be kept;
+// positions are kept when it falls below `bad_before`.
+template <class Verdict>
+bool search(OperatorContext& ctx, JointProblem& problem, int32_t bad_before, const Verdict& verdict,
+            RandomStream& rng) {
   CornerMesh& mesh = ctx.mesh;
-  JointProblem problem(ctx, movable_around(mesh, v, depth));
-  if (problem.bad_before() == 0) return false;
   const std::size_t n = problem.size();
   std::vector<double> step(n), floor_step(n), scratch, best_values;
   for (std::size_t k = 0; k < n; ++k) {
@@ -306,7 +309,7 @@ bool joint_vertex(OperatorContext& ctx, int32_t v, int depth, RandomStream& rng)
   }
   const double start_total = problem.total();
   // The best positions the contract allows: fewest bad triangles left.
-  int32_t best_bad = problem.bad_before();
+  int32_t best_bad = bad_before;
   std::vector<Vec3> best_positions;
   int best_sweep = 0;
   for (int sweep = 0; sweep < kMaxSweeps && best_bad > 0; ++sweep) {
@@ -350,7 +353,7 @@ bool joint_vertex(OperatorContext& ctx, int32_t v, int depth, RandomStream& rng)
         step[k] *= 0.5;
       }
     }
-    const int32_t bad = problem.verdict();
+    const int32_t bad = verdict();
     if (bad >= 0 && bad < best_bad) {
       best_bad = bad;
       best_positions = problem.positions();
@@ -371,7 +374,19 @@ bool joint_vertex(OperatorContext& ctx, int32_t v, int depth, RandomStream& rng)
   return true;
 }
 
+bool joint_vertex(OperatorContext& ctx, int32_t v, int depth, RandomStream& rng) {
+  JointProblem problem(ctx, movable_around(ctx.mesh, v, depth));
+  if (problem.bad_before() == 0) return false;
+  return search(ctx, problem, problem.bad_before(), [&] { return problem.verdict(); }, rng);
+}
+
 }  // namespace
+
+bool joint_search(OperatorContext& ctx, std::vector<int32_t> movable, int32_t bad_before,
+                  const std::function<int32_t()>& verdict, RandomStream& rng) {
+  JointProblem problem(ctx, std::move(movable));
+  return search(ctx, problem, bad_before, verdict, rng);
+}
 
 bool joint_relocation(OperatorContext& ctx, int32_t t, int depth, RandomStream& rng) {
   CornerMesh& mesh = ctx.mesh;

@@ -104,6 +104,12 @@ bool assisted_relocation(OperatorContext& ctx, int32_t t, int tries_per_neighbou
 // kept only when the touched triangles' bad count strictly drops and none
 // gets worse, else every position is restored. See joint_relocation.cpp.
 bool joint_relocation(OperatorContext& ctx, int32_t t, int depth, RandomStream& rng);
+// Its search on given interior vertices, judged by the caller: `verdict()`
+// says how many bad triangles the current positions leave (-1 when they may
+// not be kept), and the best positions below `bad_before` are kept; true
+// when some were, else every position is restored.
+bool joint_search(OperatorContext& ctx, std::vector<int32_t> movable, int32_t bad_before,
+                  const std::function<int32_t()>& verdict, RandomStream& rng);
 // The parts, for flip-then-relocate: the triangles with a vertex within two
 // edges of v (all that moving v or a neighbour of it can change); the bad
 // ones among `faces`; and the assisted relocation of v itself, kept when the

@@ -1,0 +1,30 @@
+// One edge flip that can be undone exactly: for moves that change the
+// topology on trial (flip-then-relocate, valence transfer) and keep the
+// change only when the whole move commits.
+#pragma once
+#include <array>
+#include <cstdint>
+
+#include "kernels/fan_constraints.h"
+#include "mesh/corner_mesh.h"
+
+namespace ninety {
+
+// What a flip overwrites, so that it can be undone exactly.
+struct FlipRecord {
+  int32_t t1 = -1, t2 = -1;
+  std::array<int32_t, 6> V{}, O{};
+  std::array<int32_t, 4> outside{}, vertices{}, vertex_corner{};
+};
+
+// Flips the edge facing corner c of triangle (w, a, b) with its neighbour
+// (d, b, a) into (w, a, d), (d, b, w); the two triangles keep their slots.
+// Refuses a boundary edge, an edge whose flip would duplicate the edge
+// (w, d) or leave a vertex with fewer than three triangles (two at a mesh
+// boundary), and a flip that folds: each new triangle must face within the
+// fold bound of both old ones. False leaves the mesh untouched.
+bool flip_edge(CornerMesh& mesh, int32_t c, const AngleBounds& bounds, FlipRecord& record);
+// Puts back exactly what flip_edge overwrote (undo flips newest first).
+void undo_flip(CornerMesh& mesh, const FlipRecord& record);
+
+}  // namespace ninety
