@@ -68,7 +68,11 @@ Vec3 raw_normal(const CornerMesh& mesh, int32_t t) {
 // The triangles whose positions a joint move may change, and what they were.
 class JointProblem {
  public:
-  JointProblem(OperatorContext& ctx, std::vector<int32_t> movable) : ctx_(ctx), movable_(std::move(movable)) {
+  // `soft`: sorted triangles the caller has just made (by flips), whose
+  // floor is a penalty here rather than a hard bound, so that a search may
+  // start with them below it; the caller's verdict decides on them.
+  JointProblem(OperatorContext& ctx, std::vector<int32_t> movable, const std::vector<int32_t>& soft = {})
+      : ctx_(ctx), movable_(std::move(movable)) {
     CornerMesh& mesh = ctx_.mesh;
     const double cos_bad = cos_degrees(ctx_.bounds.max_angle);
     std::vector<int32_t> corners;
@@ -92,7 +96,8 @@ class JointProblem {
       old_max_cos_[i] = lo;  // the smallest cosine: the largest angle
       // A triangle already below the floor may not change at all: the
       // contract wants every triangle a move makes at or above it.
-      below_floor_.push_back(hi > ctx_.bounds.cos_min);
+      soft_.push_back(std::binary_search(soft.begin(), soft.end(), t));
+      below_floor_.push_back(hi > ctx_.bounds.cos_min && !soft_[i]);
       old_bad_[i] = lo < cos_bad;
       bad_before_ += old_bad_[i];
     }
@@ -246,13 +251,15 @@ class JointProblem {
     const double ln = norm(nrm);
     if (!as_found && (!(ln > 0) || dot(nrm, old_normal_[i]) < ctx_.bounds.cos_fold * ln)) return kInfeasible;
     const double target = ctx_.bounds.max_angle - kTargetSlack;
+    const double floor_target = ctx_.bounds.min_angle + kTargetSlack;
     double s = 0;
     for (int k = 0; k < 3; ++k) {
       const Vec3 u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
       const double c = dot(u, v) / std::sqrt(norm2(u) * norm2(v));
-      if (c > ctx_.bounds.cos_min && !as_found) return kInfeasible;
+      if (c > ctx_.bounds.cos_min && !as_found && !soft_[i]) return kInfeasible;
       const double angle = std::acos(std::clamp(c, -1.0, 1.0)) / kDegree;
       if (angle > target) s += (angle - target) * (angle - target);
+      if (soft_[i] && angle < floor_target) s += (floor_target - angle) * (floor_target - angle);
     }
     return s;
   }
@@ -269,7 +276,7 @@ class JointProblem {
   std::vector<Vec3> old_normal_;
   std::vector<uint8_t> old_bad_;
   std::vector<double> old_max_cos_, penalty_;
-  std::vector<uint8_t> below_floor_;
+  std::vector<uint8_t> below_floor_, soft_;
   std::vector<std::vector<int32_t>> stars_, face_creases_;
   std::vector<Crease> creases_;
   int32_t bad_before_ = 0;
@@ -382,9 +389,9 @@ bool joint_vertex(OperatorContext& ctx, int32_t v, int depth, RandomStream& rng)
 
 }  // namespace
 
-bool joint_search(OperatorContext& ctx, std::vector<int32_t> movable, int32_t bad_before,
-                  const std::function<int32_t()>& verdict, RandomStream& rng) {
-  JointProblem problem(ctx, std::move(movable));
+bool joint_search(OperatorContext& ctx, std::vector<int32_t> movable, const std::vector<int32_t>& soft,
+                  int32_t bad_before, const std::function<int32_t()>& verdict, RandomStream& rng) {
+  JointProblem problem(ctx, std::move(movable), soft);
   return search(ctx, problem, bad_before, verdict, rng);
 }
 

@@ -107,9 +107,18 @@ bool joint_relocation(OperatorContext& ctx, int32_t t, int depth, RandomStream& 
 // Its search on given interior vertices, judged by the caller: `verdict()`
 // says how many bad triangles the current positions leave (-1 when they may
 // not be kept), and the best positions below `bad_before` are kept; true
-// when some were, else every position is restored.
-bool joint_search(OperatorContext& ctx, std::vector<int32_t> movable, int32_t bad_before,
-                  const std::function<int32_t()>& verdict, RandomStream& rng);
+// when some were, else every position is restored. `soft` (sorted): the
+// triangles the caller has just made, which may start below the floor (the
+// search then pushes their angles up to it; the verdict decides).
+bool joint_search(OperatorContext& ctx, std::vector<int32_t> movable, const std::vector<int32_t>& soft,
+                  int32_t bad_before, const std::function<int32_t()>& verdict, RandomStream& rng);
+// For a bad triangle t with a rigid vertex (two triangles on the boundary,
+// four or fewer inside): flip an edge of its link to give it a triangle,
+// flip an edge of the link of the vertex that lost one when that one became
+// rigid, and move the interior vertices around jointly until every changed
+// triangle is within the bounds; else everything is undone. See
+// valence_transfer.cpp.
+bool valence_transfer(OperatorContext& ctx, int32_t t, RandomStream& rng);
 // The parts, for flip-then-relocate: the triangles with a vertex within two
 // edges of v (all that moving v or a neighbour of it can change); the bad
 // ones among `faces`; and the assisted relocation of v itself, kept when the

@@ -3,12 +3,13 @@
 // bounds, and where no sample can exist it fails leaving the mesh
 // bit-identical.
 #include <catch2/catch.hpp>
-#include <limits>
 #include <algorithm>
+#include <limits>
 #include <array>
 #include <cmath>
 #include <memory>
 
+#include "io/read_mesh.h"
 #include "kernels/operator.h"
 #include "mesh/corner_mesh_integrity.h"
 #include "test_support.h"
@@ -496,5 +497,115 @@ TEST_CASE("operators: a failed joint relocation leaves the mesh bit-identical", 
       CHECK_FALSE(joint_relocation(ctx, t, 2, rng));
       CHECK(before.same_as(b.mesh));
     }
+  }
+}
+
+namespace {
+// The last obtuse triangle of a planar mesh with holes (see the data file):
+// triangle 0, with a two-triangle vertex on the straight boundary whose
+// inner neighbour has five triangles.
+struct Survivor {
+  int32_t rigid = -1, inner = -1;
+  explicit Survivor(const CornerMesh& m) {
+    for (int k = 0; k < 3; ++k) {
+      const int32_t v = m.V[k];
+      if (m.is_boundary_vertex(v) && m.valence(v) == 2) rigid = v;
+    }
+    for (int k = 0; k < 3; ++k) {
+      const int32_t v = m.V[k];
+      if (!m.is_boundary_vertex(v)) inner = v;
+    }
+  }
+};
+// The smallest angle of the whole generated mesh, the floor of its run.
+constexpr double kSurvivorFloor = 4.345;
+}  // namespace
+
+TEST_CASE("operators: valence transfer repairs a two-triangle boundary vertex beside a five-valent one",
+          "[operators]") {
+  const FlatMesh f = read_mesh(test::bundled("planar_survivor.obj"));
+  // The floor of the run it came from: that mesh's smallest angle.
+  Bench b(f, kSurvivorFloor);
+  REQUIRE(bad_count(b.mesh, 0.0) == 1);
+  REQUIRE(is_bad_triangle(position(b.mesh, b.mesh.V[0]), position(b.mesh, b.mesh.V[1]),
+                          position(b.mesh, b.mesh.V[2]), 0.0));
+  const Survivor s(b.mesh);
+  REQUIRE(s.rigid >= 0);
+  REQUIRE(s.inner >= 0);
+  REQUIRE(b.mesh.valence(s.inner) == 5);
+  // No move the engine had applies: the lone moves and the removal fail.
+  {
+    auto ctx = b.context();
+    ctx.wide_voids = true;
+    test::Snapshot before(b.mesh);
+    RandomStream rng(1, 0);
+    CHECK_FALSE(relocate_vertex(ctx, s.rigid, AcceptMode::Strict, rng));
+    CHECK_FALSE(remove_boundary_vertex(ctx, s.rigid, rng));
+    CHECK_FALSE(flip_then_relocate(ctx, 0, rng, 6));
+    CHECK(before.same_as(b.mesh));
+  }
+  std::vector<Vec3> boundary_before;
+  for (int32_t v = 0; v < b.mesh.vertex_slots(); ++v)
+    if (b.mesh.is_boundary_vertex(v)) boundary_before.push_back(position(b.mesh, v));
+  auto ctx = b.context();
+  RandomStream rng(1, 0);
+  REQUIRE(valence_transfer(ctx, 0, rng));
+  CHECK(check_corner_mesh(b.mesh).empty());
+  CHECK(bad_count(b.mesh, 0.0) == 0);
+  CHECK(b.mesh.valence(s.rigid) == 3);  // the rigid vertex got its third triangle
+  CHECK(b.mesh.valence(s.inner) >= 5);  // and its neighbour did not become rigid
+  CHECK(b.mesh.live_faces() == static_cast<int32_t>(f.num_faces()));  // flips only
+  double lo = 180;
+  for (int32_t t = 0; t < b.mesh.face_slots(); ++t) {
+    double a[3];
+    triangle_angles(position(b.mesh, b.mesh.V[3 * t]), position(b.mesh, b.mesh.V[3 * t + 1]),
+                    position(b.mesh, b.mesh.V[3 * t + 2]), a);
+    lo = std::min({lo, a[0], a[1], a[2]});
+    CHECK(face_normal(b.mesh, t).z > 0);  // orientation kept
+  }
+  CHECK(lo >= kSurvivorFloor);
+  // Boundary vertices stay exactly where they were; moved ones stay on the plane.
+  std::size_t i = 0;
+  for (int32_t v = 0; v < b.mesh.vertex_slots(); ++v) {
+    if (b.mesh.is_boundary_vertex(v)) {
+      const Vec3 p = position(b.mesh, v), q = boundary_before[i++];
+      CHECK((p.x == q.x && p.y == q.y && p.z == q.z));
+    }
+    CHECK(b.mesh.z[v] == 0.0);
+  }
+}
+
+TEST_CASE("operators: a failed valence transfer leaves the mesh bit-identical", "[operators]") {
+  const FlatMesh f = read_mesh(test::bundled("planar_survivor.obj"));
+  SECTION("a floor that the flipped triangles break") {
+    // With a 30 degree floor the thin triangles by the boundary (12 degrees)
+    // lie below it and may not change: every attempt fails, all is undone.
+    Bench b(f, 30.0);
+    auto ctx = b.context();
+    test::Snapshot before(b.mesh);
+    RandomStream rng(1, 0);
+    CHECK_FALSE(valence_transfer(ctx, 0, rng));
+    CHECK(before.same_as(b.mesh));
+  }
+  SECTION("a bound no joint move reaches") {
+    // All changed triangles under 65 degrees: the search runs and gives up.
+    Bench b(f, kSurvivorFloor);
+    b.bounds.max_angle = 65;
+    b.bounds.finalize();
+    auto ctx = b.context();
+    test::Snapshot before(b.mesh);
+    RandomStream rng(1, 0);
+    CHECK_FALSE(valence_transfer(ctx, 0, rng));
+    CHECK(before.same_as(b.mesh));
+    CHECK(ctx.darts > 0);  // it did search
+  }
+  SECTION("nothing obtuse") {
+    // The lattice's corners have one or two triangles, but no triangle is bad.
+    Bench b(test::triangle_lattice(4, 4));
+    auto ctx = b.context();
+    test::Snapshot before(b.mesh);
+    RandomStream rng(1, 0);
+    for (int32_t t = 0; t < b.mesh.face_slots(); ++t) CHECK_FALSE(valence_transfer(ctx, t, rng));
+    CHECK(before.same_as(b.mesh));
   }
 }

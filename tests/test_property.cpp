@@ -6,6 +6,7 @@
 // moved vertex on the input surface.
 #include <catch2/catch.hpp>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 
@@ -39,40 +40,45 @@ Angles measure(const CornerMesh& m, double cos_max) {
 
 struct Stats {
   int64_t attempts = 0, commits = 0;
+  std::array<int64_t, 16> by_move{};  // commits per move
 };
 
 // The moves checked: the five operators, then the engine's escapes for
 // triangles that resist them (flip-then-relocate, assisted relocation, joint
-// relocation of a vertex with its one-ring and with its two-ring).
-constexpr int kMoves = kOperatorCount + 4;
+// relocation of a vertex with its one-ring and with its two-ring, valence
+// transfer).
+constexpr int kMoves = kOperatorCount + 5;
 const char* move_name(int move) {
   if (move < kOperatorCount) return operator_name(static_cast<Operator>(move));
   if (move == kOperatorCount) return "flip_then_relocate";
   if (move == kOperatorCount + 1) return "assisted_relocation";
+  if (move == kOperatorCount + 4) return "valence_transfer";
   return move == kOperatorCount + 2 ? "joint_relocation (depth 1)" : "joint_relocation (depth 2)";
 }
 bool apply_move(int move, OperatorContext& ctx, int32_t t, RandomStream& rng) {
   if (move < kOperatorCount) return apply_operator(static_cast<Operator>(move), ctx, t, rng);
   if (move == kOperatorCount) return flip_then_relocate(ctx, t, rng);
   if (move == kOperatorCount + 1) return assisted_relocation(ctx, t, 4, rng);
+  if (move == kOperatorCount + 4) return valence_transfer(ctx, t, rng);
   return joint_relocation(ctx, t, move - kOperatorCount - 1, rng);
 }
 
 // Runs `rounds` rounds of every move over every bad triangle, with every
 // invariant checked after every application.
-Stats run_checked(const FlatMesh& input, int rounds, int max_attempts_per_pass) {
+Stats run_checked(const FlatMesh& input, int rounds, int max_attempts_per_pass, double floor = -1) {
   SurfaceIndex surface(input);
   CornerMesh mesh = CornerMesh::from_flat(input);
   BoundaryTrack track;
   track.init(mesh, surface);
   AngleBounds bounds;
   bounds.max_angle = 90;
-  bounds.min_angle = measure(mesh, 0.0).min_angle;
+  bounds.min_angle = floor >= 0 ? floor : measure(mesh, 0.0).min_angle;
   bounds.finalize();
   const double floor_angle = bounds.min_angle;
   const double cos_bad = cos_degrees(90.0);
   const double tolerance = 1e-12 * surface.bbox_diagonal();
   Stats stats;
+  std::array<int64_t, kMoves> commits_by_move{};
   for (int round = 0; round < rounds; ++round) {
     for (int o = 0; o < kMoves; ++o) {
       OperatorContext ctx{mesh, surface, track, bounds, SamplerOptions{}, AcceptMode::Strict, round > 0, 0};
@@ -95,6 +101,7 @@ Stats run_checked(const FlatMesh& input, int rounds, int max_attempts_per_pass) 
           continue;
         }
         ++stats.commits;
+        ++commits_by_move[static_cast<std::size_t>(o)];
         INFO(move_name(o) << " committed on triangle " << t);
         REQUIRE(check_corner_mesh(mesh) == "");
         const Angles after = measure(mesh, cos_bad);
@@ -119,6 +126,7 @@ Stats run_checked(const FlatMesh& input, int rounds, int max_attempts_per_pass) 
       }
     }
   }
+  for (int o = 0; o < kMoves; ++o) stats.by_move[static_cast<std::size_t>(o)] = commits_by_move[static_cast<std::size_t>(o)];
   return stats;
 }
 
@@ -146,4 +154,12 @@ TEST_CASE("property: invariants after every operator on a mesh with boundary", "
   }
   const Stats s = run_checked(f, 2, 1000);
   CHECK(s.commits > 0);
+}
+
+TEST_CASE("property: invariants after every operator at a planar survivor", "[property]") {
+  // The last obtuse triangle of a planar mesh with holes, with the floor of
+  // its run (see data/planar_survivor.obj): valence transfer commits there.
+  const FlatMesh input = read_mesh(test::bundled("planar_survivor.obj"));
+  const Stats s = run_checked(input, 2, 1000, 4.345);
+  CHECK(s.by_move[kOperatorCount + 4] > 0);
 }

@@ -369,6 +369,11 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
             // Rigid vertices (4-valent, nearly right-angled): move the vertex
             // and its neighbours together (reach: shake_rings + 1, as shaking).
             if (!ok && shake && mesh_.face_alive(t)) ok = joint_relocation(ctx, t, shake_rings, rng);
+            // A rigid vertex whose neighbours have no triangle to spare (a
+            // two-triangle boundary vertex beside a five-valent one): bring
+            // it one from further away by two flips, then move jointly
+            // (reach: three rings, as shaking two).
+            if (!ok && shake && shake_rings >= 2 && mesh_.face_alive(t)) ok = valence_transfer(ctx, t, rng);
             bool shaken = false;
             if (!ok && shake && mesh_.face_alive(t)) {
               shaken = true;

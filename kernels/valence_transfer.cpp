@@ -1,0 +1,197 @@
+// Valence transfer: a rigid vertex gets a triangle from further away, by two
+// edge flips, and the interior vertices around it then move jointly.
+//
+// Why: a vertex with two triangles on a straight stretch of boundary can
+// only be non-obtuse when both its angles are exactly right (they sum to 180
+// degrees), a flat interior vertex with four triangles only when all four
+// are (they sum to 360); with the written-file margin, never. The ways out
+// each take a triangle from a neighbour: a flip of an edge of the vertex's
+// link (flip-then-relocate) takes one from both ends of that edge, and the
+// removal of a two-triangle boundary vertex takes one from its inner
+// neighbour. When that neighbour has none to spare it becomes rigid in turn.
+// This is where the last survivors of planar meshes with holes sit: a
+// two-triangle boundary vertex whose inner neighbour has five triangles, one
+// boundary neighbour with three; every flip or removal leaves a flat
+// four-valent vertex, so no move of one vertex, or of several with the
+// topology as it is, can succeed.
+//
+// How: flip an edge of the rigid vertex's link whose ends can lose a
+// triangle, or of which one end (a vertex of the bad triangle, the "needy"
+// one) then becomes rigid; in that case also flip an edge of the needy
+// vertex's link whose ends both have a triangle to spare, so that it gets its
+// triangle back from vertices that can afford it. Then the interior vertices
+// next to the rigid and the needy vertex move jointly (the pattern search of
+// joint_relocation.cpp) until every changed triangle has all its angles
+// within the bounds, with the margin. The flipped triangles may start below
+// the floor (a flip in a thin fan by the boundary makes slivers): for them
+// the search treats the floor as a penalty, and only the end state counts. The change is kept only then, and only
+// when the bad count of the region around the vertex strictly drops;
+// otherwise the positions are restored and the flips undone newest first, so
+// a failed attempt leaves the mesh bit-identical. Boundary vertices never
+// move, so the boundary polyline and its corners stay as they are.
+//
+// Reach: the rigid and the needy vertex belong to the bad triangle; the
+// flips change triangles within two edges of it, the moved vertices lie
+// within two edges of it, and what the moves read within four: the engine
+// runs this only with patches of three rings (see patch_rings).
+#include <algorithm>
+#include <cmath>
+
+#include "kernels/edge_flip.h"
+#include "kernels/operator.h"
+
+namespace ninety {
+
+namespace {
+
+// A vertex that cannot be non-obtuse on a flat surface: two triangles on the
+// boundary, four or fewer inside.
+int32_t least_triangles(const CornerMesh& mesh, int32_t u) { return mesh.is_boundary_vertex(u) ? 3 : 5; }
+bool rigid(const CornerMesh& mesh, int32_t u) { return mesh.valence(u) < least_triangles(mesh, u); }
+bool rigid_after_losing_one(const CornerMesh& mesh, int32_t u) {
+  return mesh.valence(u) - 1 < least_triangles(mesh, u);
+}
+
+// The triangles around the vertices within `depth` edges of v.
+std::vector<int32_t> faces_within(const CornerMesh& mesh, int32_t v, int depth) {
+  std::vector<int32_t> vertices{v}, corners, star, faces;
+  std::size_t begin = 0;
+  for (int d = 0; d < depth; ++d) {
+    const std::size_t end = vertices.size();
+    for (std::size_t i = begin; i < end; ++i) {
+      mesh.corners_around(vertices[i], corners);
+      for (int32_t c : corners)
+        for (int32_t w : {mesh.V[CornerMesh::next(c)], mesh.V[CornerMesh::prev(c)]})
+          if (std::find(vertices.begin(), vertices.end(), w) == vertices.end()) vertices.push_back(w);
+    }
+    begin = end;
+  }
+  for (int32_t u : vertices) {
+    vertex_star(mesh, u, star);
+    faces.insert(faces.end(), star.begin(), star.end());
+  }
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  return faces;
+}
+
+// All angles of triangle t within [min_angle, max_angle], with the margin.
+bool within_bounds(const CornerMesh& mesh, int32_t t, const AngleBounds& bounds) {
+  double angles[3];
+  triangle_angles(position(mesh, mesh.V[3 * t]), position(mesh, mesh.V[3 * t + 1]), position(mesh, mesh.V[3 * t + 2]),
+                  angles);
+  for (double a : angles)
+    if (a > bounds.max_angle - bounds.margin || a < bounds.min_angle + bounds.margin) return false;
+  return true;
+}
+
+class Transfer {
+ public:
+  Transfer(OperatorContext& ctx, int32_t v, RandomStream& rng)
+      : ctx_(ctx), mesh_(ctx.mesh), v_(v), rng_(rng), region_(faces_within(ctx.mesh, v, 3)) {
+    bad_before_ = bad_among(mesh_, region_, cos_degrees(ctx.bounds.max_angle));
+  }
+
+  // Tries every admissible flip of v's link (with its compensating flip);
+  // true when one committed.
+  bool run(int32_t t) {
+    if (bad_before_ == 0) return false;  // nothing to repair here
+    std::vector<int32_t> corners, needy_corners;
+    mesh_.corners_around(v_, corners);
+    for (int32_t k : corners) {
+      const int32_t p = mesh_.V[CornerMesh::next(k)], q = mesh_.V[CornerMesh::prev(k)];
+      const bool p_needy = rigid_after_losing_one(mesh_, p), q_needy = rigid_after_losing_one(mesh_, q);
+      if (p_needy && q_needy) continue;
+      const int32_t needy = p_needy ? p : q_needy ? q : -1;
+      if (needy >= 0 && !triangle_has(t, needy)) continue;
+      FlipRecord first;
+      if (!flip_edge(mesh_, k, ctx_.bounds, first)) continue;
+      flipped_ = {first.t1, first.t2};
+      if (needy < 0) {
+        if (settle(-1)) return true;
+      } else {
+        mesh_.corners_around(needy, needy_corners);
+        for (int32_t k2 : needy_corners) {
+          const int32_t e1 = mesh_.V[CornerMesh::next(k2)], e2 = mesh_.V[CornerMesh::prev(k2)];
+          if (e1 == v_ || e2 == v_ || rigid_after_losing_one(mesh_, e1) || rigid_after_losing_one(mesh_, e2)) continue;
+          FlipRecord second;
+          if (!flip_edge(mesh_, k2, ctx_.bounds, second)) continue;
+          flipped_ = {first.t1, first.t2, second.t1, second.t2};
+          if (settle(needy)) return true;
+          undo_flip(mesh_, second);
+        }
+      }
+      undo_flip(mesh_, first);
+    }
+    return false;
+  }
+
+ private:
+  std::vector<int32_t> flipped_sorted() const {
+    std::vector<int32_t> f = flipped_;
+    std::sort(f.begin(), f.end());
+    return f;
+  }
+
+  bool triangle_has(int32_t t, int32_t u) const {
+    return mesh_.V[3 * t] == u || mesh_.V[3 * t + 1] == u || mesh_.V[3 * t + 2] == u;
+  }
+
+  // With the flips done: keeps them when the positions as they are, or after
+  // a joint move of the interior vertices next to v and `needy`, pass.
+  bool settle(int32_t needy) {
+    std::vector<int32_t> movable, corners, star;
+    auto add = [&](int32_t u) {
+      if (!mesh_.is_boundary_vertex(u) && std::find(movable.begin(), movable.end(), u) == movable.end())
+        movable.push_back(u);
+    };
+    for (int32_t centre : {needy, v_}) {
+      if (centre < 0) continue;
+      add(centre);
+      mesh_.corners_around(centre, corners);
+      for (int32_t c : corners) add(mesh_.V[CornerMesh::next(c)]);
+    }
+    changed_ = flipped_;
+    for (int32_t u : movable) {
+      vertex_star(mesh_, u, star);
+      changed_.insert(changed_.end(), star.begin(), star.end());
+    }
+    std::sort(changed_.begin(), changed_.end());
+    changed_.erase(std::unique(changed_.begin(), changed_.end()), changed_.end());
+    auto verdict = [&]() -> int32_t {
+      for (int32_t f : changed_)
+        if (!within_bounds(mesh_, f, ctx_.bounds)) return -1;
+      return bad_among(mesh_, region_, cos_degrees(ctx_.bounds.max_angle));
+    };
+    const int32_t now = verdict();
+    const bool kept = (now >= 0 && now < bad_before_) ||
+                      (!movable.empty() && joint_search(ctx_, movable, flipped_sorted(), bad_before_, verdict, rng_));
+    if (kept && ctx_.slots) ctx_.slots->mark_edited();
+    return kept;
+  }
+
+  OperatorContext& ctx_;
+  CornerMesh& mesh_;
+  int32_t v_;
+  RandomStream& rng_;
+  std::vector<int32_t> region_;  // every triangle the move can change (slots survive flips)
+  int32_t bad_before_ = 0;
+  std::vector<int32_t> flipped_, changed_;
+};
+
+}  // namespace
+
+bool valence_transfer(OperatorContext& ctx, int32_t t, RandomStream& rng) {
+  CornerMesh& mesh = ctx.mesh;
+  if (!mesh.face_alive(t)) return false;
+  // A stream of its own: a failed transfer leaves the caller's as it was.
+  RandomStream own = rng;
+  for (const int32_t v : vertices_worst_first(mesh, t)) {
+    if (!rigid(mesh, v)) continue;
+    Transfer transfer(ctx, v, own);
+    if (transfer.run(t)) return true;
+  }
+  return false;
+}
+
+}  // namespace ninety
