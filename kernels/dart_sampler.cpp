@@ -30,6 +30,25 @@ Vec3 mid(Vec3 a, Vec3 b) { return 0.5 * (a + b); }
 
 }  // namespace
 
+std::size_t pieces_at_or_below(const std::vector<double>& cumulative, double r) {
+  // std::upper_bound without its unpredictable branch (a conditional move
+  // per halving): darts land at random, so every branch was a coin toss,
+  // and the search was a third of a dart's cost.
+  const std::size_t n = cumulative.size();
+  if (n == 0) return 0;
+  const double* base = cumulative.data();
+  for (std::size_t len = n; len > 1;) {
+    const std::size_t half = len / 2;
+    base = base[half] <= r ? base + half : base;
+    len -= half;
+  }
+  return static_cast<std::size_t>(base - cumulative.data()) + (*base <= r ? 1 : 0);
+}
+
+namespace {
+
+}  // namespace
+
 SampleResult throw_darts(const SampleDomain& domain, const std::vector<Vec3>& seeds, const SamplerOptions& options,
                          RandomStream& rng, const ScoreFunction& score, const PruneFunction& prune) {
   SampleResult best;
@@ -65,8 +84,7 @@ SampleResult throw_darts(const SampleDomain& domain, const std::vector<Vec3>& se
     if (!(total > 0)) break;
     for (int d = 0; d < options.darts; ++d) {
       const double r = rng.uniform() * total;
-      std::size_t i = static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), r) - cumulative.begin());
-      i = std::min(i, pool.size() - 1);
+      const std::size_t i = std::min(pieces_at_or_below(cumulative, r), pool.size() - 1);
       consider(point_in_piece(pool, i, rng));
     }
     if (successes >= options.successes || level == options.levels) break;

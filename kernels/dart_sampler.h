@@ -38,6 +38,10 @@ struct SampleResult {
 using ScoreFunction = std::function<double(Vec3)>;             // -inf: not acceptable
 using PruneFunction = std::function<bool(Vec3, Vec3, Vec3)>;   // true: piece wholly excluded
 
+// How many entries of a nondecreasing array are <= r (std::upper_bound's
+// index), without branches: the piece a dart at cumulative measure r lands in.
+std::size_t pieces_at_or_below(const std::vector<double>& cumulative, double r);
+
 // `seeds` are deterministic candidates (e.g. the ring centroid projected on
 // the surface) tried before any dart.
 SampleResult throw_darts(const SampleDomain& domain, const std::vector<Vec3>& seeds, const SamplerOptions& options,

@@ -1,9 +1,11 @@
 // Unit tests of the geometric predicates: angles, the fan constraints (the
 // diametral-sphere and slab primitives), exclusion of whole sub-triangles,
 // closest points, and the counter-based random stream.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "kernels/dart_sampler.h"
 #include "kernels/fan_constraints.h"
 #include "kernels/random_stream.h"
 #include "kernels/void_region.h"
@@ -182,5 +184,23 @@ TEST_CASE("predicates: valence counts the triangles at a vertex, capped on reque
     CHECK(mesh.valence(v) == expected[static_cast<std::size_t>(v)]);
     CHECK(static_cast<int32_t>(corners.size()) == expected[static_cast<std::size_t>(v)]);
     for (int32_t cap = 1; cap <= 7; ++cap) CHECK(mesh.valence(v, cap) == std::min(cap, expected[static_cast<std::size_t>(v)]));
+  }
+}
+
+TEST_CASE("predicates: the dart sampler's piece search is std::upper_bound", "[predicates]") {
+  RandomStream rng(7, 1, 2, 3);
+  for (int n = 0; n <= 40; ++n) {
+    // Nondecreasing, with runs of equal values (zero-measure pieces).
+    std::vector<double> cumulative;
+    double total = 0;
+    for (int i = 0; i < n; ++i) cumulative.push_back(total += (rng.next() % 3 == 0) ? 0.0 : rng.uniform());
+    std::vector<double> probes = {-1.0, 0.0, total, total + 1.0};
+    for (double c : cumulative) probes.push_back(c);
+    for (int k = 0; k < 50; ++k) probes.push_back(rng.uniform() * total);
+    for (double r : probes) {
+      INFO("n = " << n << ", r = " << r);
+      const auto expected = static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), r) - cumulative.begin());
+      CHECK(pieces_at_or_below(cumulative, r) == expected);
+    }
   }
 }
