@@ -121,7 +121,7 @@ py::dict stats_dict(const ninety::Stats& s) {
 
 py::tuple remesh(const py::handle& V, const py::handle& F, double max_angle, py::object min_angle, std::uint64_t seed,
                  int max_passes, double time_limit, int threads, int darts, const std::string& schedule,
-                 int relax_after, py::object progress) {
+                 int relax_after, int failures_per_effort, py::object progress) {
   const std::vector<double> v = vertices_from(V, "V");
   const std::vector<std::int32_t> f = faces_from(F, "F");
   ninety::Options options;
@@ -136,6 +136,7 @@ py::tuple remesh(const py::handle& V, const py::handle& F, double max_angle, py:
   options.darts = darts;
   options.schedule = schedule;
   options.relax_after = relax_after;
+  options.failures_per_effort = failures_per_effort;
 
   // Python callbacks run with the GIL; a Python error or a signal ends the
   // run at the next safe point and is raised once the engine returned.
@@ -186,7 +187,8 @@ PYBIND11_MODULE(_ninety, m) {
   m.def("remesh", &remesh, py::arg("V"), py::arg("F"), py::kw_only(), py::arg("max_angle") = 90.0,
         py::arg("min_angle") = py::none(), py::arg("seed") = 1, py::arg("max_passes") = 100,
         py::arg("time_limit") = 300.0, py::arg("threads") = 0, py::arg("darts") = 12,
-        py::arg("schedule") = "fixed", py::arg("relax_after") = 2, py::arg("progress") = py::none(),
+        py::arg("schedule") = "fixed", py::arg("relax_after") = 2,
+        py::arg("failures_per_effort") = 5, py::arg("progress") = py::none(),
         R"(Make a triangle mesh non-obtuse.
 
 V: (n, 3) float array of positions; F: (m, 3) integer array of 0-based vertex
@@ -198,7 +200,8 @@ at least this (0..59), None = the input's own minimum angle; seed: the same
 input, options and seed give the same output; max_passes: rounds of the five
 operator passes; time_limit: seconds; threads: 0 = all cores; darts: darts per
 refinement level; schedule: "fixed" or "random"; relax_after: fruitless
-rounds before the partial-improvement mode; progress: called after every
+rounds before the partial-improvement mode; failures_per_effort: failed
+attempts that raise one triangle's effort a level (0: off); progress: called after every
 operator pass with a dict (operator_pass, operator, obtuse_before,
 obtuse_after, attempts, successes).
 

@@ -50,6 +50,7 @@ struct Options {
   int darts = 12;            // darts per refinement level of the sampler, >= 1
   std::string schedule = "fixed";  // "fixed" (the reference order) or "random"
   int relax_after = 2;       // fruitless rounds before the partial-improvement mode, >= 0
+  int failures_per_effort = 5;  // failed attempts that raise one triangle's effort a level, >= 0 (0: off)
   // Optional: called after every operator pass, on the calling thread.
   std::function<void(const PassInfo&)> on_pass;
   // Optional: polled between triangles; returning true ends the run at the

@@ -102,6 +102,7 @@ RemeshOptions engine_options(const Options& o) {
   check_range("threads", o.threads, 0, 4096);
   check_range("darts", o.darts, 1, 100000);
   check_range("relax_after", o.relax_after, 0, 1000);
+  check_range("failures_per_effort", o.failures_per_effort, 0, 1000000);
   if (o.schedule != "fixed" && o.schedule != "random")
     throw Error("option schedule: unknown schedule '" + o.schedule + "' (use fixed or random)");
   RemeshOptions r;
@@ -114,6 +115,7 @@ RemeshOptions engine_options(const Options& o) {
   r.quiet = true;
   r.sampler.darts = o.darts;
   r.stuck_rounds_before_relaxing = o.relax_after;
+  r.failures_per_effort = o.failures_per_effort;
   return r;
 }
 

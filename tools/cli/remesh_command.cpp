@@ -44,7 +44,7 @@ int remesh_command(int argc, char** argv) {
   install_stop_signals();
   Arguments args(argc, argv, 2,
                  {"output", "max-angle", "min-angle", "seed", "max-passes", "time-limit", "report", "threads",
-                  "darts", "schedule", "relax-after"},
+                  "darts", "schedule", "relax-after", "failures-per-effort"},
                  {"quiet", "check"});
   if (args.positional().size() != 1) throw InputError("remesh needs exactly one input mesh (ninety remesh IN -o OUT)");
   const std::string in = args.positional()[0];
@@ -62,6 +62,8 @@ int remesh_command(int argc, char** argv) {
   opt.sampler.darts = static_cast<int>(args.integer("darts", opt.sampler.darts, 1, 100000));
   opt.quiet = args.has("quiet");
   opt.stuck_rounds_before_relaxing = static_cast<int>(args.integer("relax-after", opt.stuck_rounds_before_relaxing, 0, 1000));
+  opt.failures_per_effort =
+      static_cast<int>(args.integer("failures-per-effort", opt.failures_per_effort, 0, 1000000));
   const std::string schedule_name = args.text("schedule", "fixed");
   // fixed, random or a trained policy file (rl/schedule_factory.h); made
   // before any work so a bad name or a corrupt policy fails at once.
