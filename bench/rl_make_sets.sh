@@ -3,13 +3,16 @@
 #   DIR/train: small marching-cubes meshes (sphere, torus, blobs; seeds 1-4,
 #              ~800 triangles) and jittered midpoint subdivisions of coarse
 #              ones (seeds 1-2), plus gargoyle from the shared data set;
-#   DIR/test:  the same kinds with seeds never used in training (21-25, 21).
+#   DIR/test:  the same kinds with seeds never used in training (21-25, 21);
+#   DIR/validation: the same kinds with seeds used neither in training nor
+#              in test (41-45, 41), to choose between trained policies
+#              without looking at the test set.
 # On all of them the fixed order gets stuck within the step budget more
 # often than not. Usage: bench/rl_make_sets.sh NINETY_BINARY DIR
 set -eu
 N=$1
 DIR=$2
-mkdir -p "$DIR/train" "$DIR/test"
+mkdir -p "$DIR/train" "$DIR/test" "$DIR/validation"
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 make_set() {  # set, marching-cubes seeds, subdivision seeds
@@ -23,7 +26,9 @@ make_set() {  # set, marching-cubes seeds, subdivision seeds
 }
 make_set train "1 2 3 4" "1 2"
 make_set test "21 22 23 24 25" "21"
+make_set validation "41 42 43 44 45" "41"
 GARGOYLE=${GARGOYLE:-$(dirname "$0")/../../shared/data/meshimp/gargoyle.obj}
 if [ -f "$GARGOYLE" ]; then cp "$GARGOYLE" "$DIR/train/gargoyle.obj"; else echo "no gargoyle at $GARGOYLE: training set without it" >&2; fi
 ls "$DIR/train" | wc -l | sed 's/^/train meshes: /'
 ls "$DIR/test" | wc -l | sed 's/^/test meshes: /'
+ls "$DIR/validation" | wc -l | sed 's/^/validation meshes: /'
