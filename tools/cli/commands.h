@@ -9,5 +9,6 @@ int gen_command(int argc, char** argv);
 int check_command(int argc, char** argv);
 int train_command(int argc, char** argv);
 int eval_command(int argc, char** argv);
+int average_command(int argc, char** argv);
 
 }  // namespace ninety::cli

@@ -24,6 +24,7 @@ void usage(std::FILE* to) {
       "  train --algo NAME[,NAME...]|all --meshes DIR|FILES -o POLICY.json [--steps N] [--runs R] [--seed S]\n"
       "        [--batch B] [--lr A] [--lambda L] [--epsilon E] [--curves CSV] [--plot SVG]\n"
       "  eval --schedules fixed,random,POLICY.json... --meshes DIR|FILES [--seeds K] [--json FILE]\n"
+      "  average POLICY.json POLICY.json... -o OUT.json   (one policy: the mean of the nets' outputs)\n"
       "  (remesh --schedule fixed|random|POLICY.json picks the operator order)\n",
       to);
 }
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
     if (command == "check") return ninety::cli::check_command(argc, argv);
     if (command == "train") return ninety::cli::train_command(argc, argv);
     if (command == "eval") return ninety::cli::eval_command(argc, argv);
+    if (command == "average") return ninety::cli::average_command(argc, argv);
     std::fprintf(stderr, "ninety: unknown command '%s'\n", command.c_str());
     usage(stderr);
     return 2;
