@@ -38,7 +38,12 @@ void PatchSchedule::choose(const CornerMesh& mesh, const std::vector<int32_t>& c
   int allowed_count = 0;
   for (int k = 0; k < kOperatorCount; ++k) allowed_count += allowed[k] > 0;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
-    int k = argmax_column(values, static_cast<Eigen::Index>(i), mask);
+    const auto col = static_cast<Eigen::Index>(i);
+    int k = argmax_column(values, col, mask);
+    if (temperature > 0) {
+      RandomStream rng(seed_, 0x50f7a, static_cast<uint64_t>(pass_), static_cast<uint64_t>(candidates[i]));
+      k = sample(softmax_column(values, col, temperature, mask), rng);
+    }
     if (epsilon > 0) {
       RandomStream rng(seed_, 0x9a7c4, static_cast<uint64_t>(pass_), static_cast<uint64_t>(candidates[i]));
       if (rng.uniform() < epsilon) {

@@ -49,6 +49,12 @@ class PatchSchedule : public Schedule, public PatchChooser {
   // allowed operator instead of the argmax; every attempt is handed to
   // `on_sample` (its features, the operator, whether it worked, its darts).
   double epsilon = 0.0;
+  // Read-out: 0 takes the argmax; a temperature > 0 instead draws each
+  // candidate's operator from the softmax of its allowed values at that
+  // temperature (values are rewards per attempt, so 0.05 separates a 5%
+  // better operator by a factor e), from a stream keyed by (seed, pass,
+  // triangle) as exploration is. `--schedule FILE.json@softmax=T` sets it.
+  double temperature = 0.0;
   std::function<void(const Vector& features, Operator op, bool ok, int64_t darts)> on_sample;
   // Decisions per operator so far (for reports).
   std::array<int64_t, kOperatorCount> chosen{};

@@ -1,6 +1,8 @@
 // The --schedule factory (see schedule_factory.h).
 #include "rl/schedule_factory.h"
 
+#include <cmath>
+#include <exception>
 #include <filesystem>
 
 #include "mesh/input_error.h"
@@ -9,7 +11,37 @@
 
 namespace ninety::rl {
 
+namespace {
+
+// "FILE.json@softmax=T": a per-patch policy read out by softmax at
+// temperature T instead of argmax (PatchSchedule::temperature).
+constexpr const char* kSoftmaxSuffix = "@softmax=";
+
+std::unique_ptr<Schedule> make_softmax_schedule(const std::string& spec, std::size_t at, uint64_t seed) {
+  const std::string path = spec.substr(0, at), value = spec.substr(at + std::string(kSoftmaxSuffix).size());
+  double t = 0;
+  std::size_t used = 0;
+  try {
+    t = std::stod(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != value.size() || !(t > 0) || !std::isfinite(t))
+    throw InputError("schedule '" + spec + "': the softmax temperature must be a positive number");
+  if (!std::filesystem::exists(path)) throw InputError("schedule '" + spec + "': no policy file " + path);
+  if (policy_format(path) != patch_policy_kind().format)
+    throw InputError("schedule '" + spec + "': @softmax= applies to per-patch policy files only");
+  auto s = std::make_unique<PatchSchedule>(load_policy(path, patch_policy_kind()), seed,
+                                           std::filesystem::path(path).stem().string() + kSoftmaxSuffix + value);
+  s->temperature = t;
+  return s;
+}
+
+}  // namespace
+
 std::unique_ptr<Schedule> make_schedule(const std::string& name_or_path, uint64_t seed) {
+  if (const std::size_t at = name_or_path.rfind(kSoftmaxSuffix); at != std::string::npos)
+    return make_softmax_schedule(name_or_path, at, seed);
   if (name_or_path == "fixed") return std::make_unique<FixedSchedule>();
   if (name_or_path == "random") return std::make_unique<RandomSchedule>(seed);
   if (name_or_path == "patch-random") {

@@ -1,7 +1,8 @@
 // make_schedule: the schedule a --schedule value names: "fixed", "random",
 // "patch-random" (a uniformly random operator per bad triangle: the control
 // for the per-patch scheduler) or the path of a policy file written by `ninety train` (a global one, or a
-// per-patch one from `--algo per-patch`).
+// per-patch one from `--algo per-patch`); "FILE.json@softmax=T" reads a
+// per-patch policy out by softmax at temperature T instead of argmax.
 #pragma once
 #include <cstdint>
 #include <memory>
