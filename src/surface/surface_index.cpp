@@ -10,8 +10,6 @@
 #include <stdexcept>
 #include <string>
 
-#include <tbb/parallel_sort.h>
-
 namespace ninety {
 
 struct SurfaceIndex::Embree {
@@ -140,8 +138,7 @@ SurfaceIndex::SurfaceIndex(const FlatMesh& input) : input_(input), embree_(new E
   throw_on_error(dev, "building the triangle BVH");
 
   // Boundary edges: undirected edges used once. One sort of the edge keys
-  // (the low bit remembers the direction), then runs of length one. Equal
-  // keys are equal values, so the parallel sort gives the serial order.
+  // (the low bit remembers the direction), then runs of length one.
   std::vector<uint64_t> edges(3 * nf);
   for (std::size_t t = 0; t < nf; ++t)
     for (int k = 0; k < 3; ++k) {
@@ -149,7 +146,7 @@ SurfaceIndex::SurfaceIndex(const FlatMesh& input) : input_(input), embree_(new E
       const uint64_t b = static_cast<uint32_t>(input_.faces[3 * t + (k + 1) % 3]);
       edges[3 * t + k] = (std::min(a, b) << 33) | (std::max(a, b) << 1) | (a > b ? 1u : 0u);
     }
-  tbb::parallel_sort(edges.begin(), edges.end());
+  std::sort(edges.begin(), edges.end());
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i + 1;
     while (j < edges.size() && (edges[j] >> 1) == (edges[i] >> 1)) ++j;
