@@ -207,6 +207,9 @@ EffortPlan Remesher::plan_for(int effort) const {
   // The longer a triangle resists, the wider the shaken neighbourhood.
   plan.shake_rings = effort >= options_.stuck_rounds_before_shaking + 3 ? 2 : 1;
   plan.wide = effort >= 1;
+  // The attractor and repeller pull a whole ring for every void they try,
+  // so their wider voids (three times as many) wait one level more.
+  plan.wide_pulls = effort >= 2;
   // Stuck triangles sit on sharp features more often than not: allow the new
   // triangles to turn further from the removed ones (never a flip).
   plan.bounds = bounds_;
@@ -378,7 +381,9 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
             // can take long); the patches skipped are simply not attempted.
             if (out_of_time()) continue;
             SlotAllocator slots(mesh_, {face_slots[2 * j], face_slots[2 * j + 1]}, {vertex_slots[j]});
-            OperatorContext ctx{mesh_, *surface_, boundary_, plan.bounds, plan.sampler, AcceptMode::Strict, plan.wide, 0, &slots};
+            const bool pulls = op_t == Operator::AttractorEjection || op_t == Operator::RepellerInjection;
+            OperatorContext ctx{mesh_, *surface_, boundary_, plan.bounds, plan.sampler, AcceptMode::Strict,
+                                pulls ? plan.wide_pulls : plan.wide, 0, &slots};
             RandomStream rng(options_.seed, sweep_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op_t));
             bool ok = apply_operator(op_t, ctx, t, rng);
             if (!ok && flip && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad)

@@ -40,6 +40,7 @@ struct EffortPlan {
   SamplerOptions sampler;
   AngleBounds bounds;
   bool flip = false, relax = false, shake = false, wide = false;
+  bool wide_pulls = false;  // wide voids for the attractor and repeller
   int shake_rings = 1;
 };
 
