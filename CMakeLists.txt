@@ -47,6 +47,11 @@ add_library(ninety_rl STATIC ${NINETY_RL_SOURCES})
 target_include_directories(ninety_rl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ninety_rl PUBLIC ninety_engine)
 target_compile_options(ninety_rl PRIVATE ${NINETY_WARNINGS})
+# The policy `--schedule learned` uses, embedded at build time (rl/builtin_policy.h).
+set(NINETY_BUILTIN_POLICY ${CMAKE_CURRENT_SOURCE_DIR}/bench/rl_policies/per-patch-engine-2026-12-14-avg5.json)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/rl/builtin_policy.cpp PROPERTIES
+  COMPILE_DEFINITIONS "NINETY_BUILTIN_POLICY=\"${NINETY_BUILTIN_POLICY}\""
+  OBJECT_DEPENDS ${NINETY_BUILTIN_POLICY})
 
 # The command-line program.
 file(GLOB NINETY_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli/*.cpp)

@@ -1,4 +1,5 @@
 // make_schedule: the schedule a --schedule value names: "fixed", "random",
+// "learned" (the per-patch policy built into the binary, rl/builtin_policy.h),
 // "patch-random" (a uniformly random operator per bad triangle: the control
 // for the per-patch scheduler) or the path of a policy file written by `ninety train` (a global one, or a
 // per-patch one from `--algo per-patch`); "FILE.json@softmax=T" reads a

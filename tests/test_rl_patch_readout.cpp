@@ -7,10 +7,13 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <fstream>
+#include <iterator>
 
 #include "engine/remesher.h"
 #include "generate/implicit_shapes.h"
 #include "mesh/input_error.h"
+#include "rl/builtin_policy.h"
 #include "rl/mlp_average.h"
 #include "rl/patch_schedule.h"
 #include "rl/policy_file.h"
@@ -102,4 +105,23 @@ TEST_CASE("rl: a per-patch policy averaged with itself, saved and loaded, decide
   CHECK(run(*make_schedule(b, 1), mesh, 1) == ta);
   CHECK(run(*make_schedule(b, 1), mesh, 2) == ta);
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("rl: the built-in policy is the committed avg5 file read out at temperature 0.2") {
+  // Byte for byte the file CMake embedded, and as a schedule it decides as
+  // that file with @softmax=0.2 does (same passes, same positions).
+  const std::string committed = std::string(NINETY_SOURCE_DIR) + "/bench/rl_policies/per-patch-engine-2026-12-14-avg5.json";
+  std::ifstream in(committed, std::ios::binary);
+  REQUIRE(in);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(builtin_policy_json() == text);
+  CHECK(kBuiltinPolicyTemperature == 0.2);
+
+  const FlatMesh mesh = generate::shape_by_triangle_count(generate::Shape::Blobs, 800, 5);
+  auto learned = make_schedule("learned", 3);
+  CHECK(learned->name() == "learned");
+  auto from_file = make_schedule(committed + "@softmax=0.2", 3);
+  const Trace built_in = run(*learned, mesh, 1);
+  CHECK(built_in == run(*from_file, mesh, 1));
+  CHECK(built_in == run(*make_schedule("learned", 3), mesh, 2));
 }

@@ -93,7 +93,7 @@ TEST_CASE("rl: corrupt or missing policy files give a clear error") {
 
   CHECK_THROWS_WITH(load_policy((dir / "missing.json").string()), Catch::Contains("does not exist"));
   CHECK_THROWS_AS(make_schedule((dir / "missing.json").string(), 1), InputError);
-  CHECK_THROWS_WITH(make_schedule("fixd", 1), Catch::Contains("neither fixed, random nor"));
+  CHECK_THROWS_WITH(make_schedule("fixd", 1), Catch::Contains("neither fixed, random, learned"));
   CHECK(make_schedule("fixed", 1)->name() == "fixed");
   CHECK(make_schedule("random", 1)->name() == "random");
   std::filesystem::remove_all(dir);
