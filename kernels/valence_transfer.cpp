@@ -52,9 +52,20 @@ bool rigid_after_losing_one(const CornerMesh& mesh, int32_t u) {
   return mesh.valence(u) - 1 < least_triangles(mesh, u);
 }
 
+// Adds the triangles around `vertices` to `faces`, then sorts and dedups it.
+void add_stars(const CornerMesh& mesh, const std::vector<int32_t>& vertices, std::vector<int32_t>& faces) {
+  std::vector<int32_t> star;
+  for (int32_t u : vertices) {
+    vertex_star(mesh, u, star);
+    faces.insert(faces.end(), star.begin(), star.end());
+  }
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+}
+
 // The triangles around the vertices within `depth` edges of v.
 std::vector<int32_t> faces_within(const CornerMesh& mesh, int32_t v, int depth) {
-  std::vector<int32_t> vertices{v}, corners, star, faces;
+  std::vector<int32_t> vertices{v}, corners, faces;
   std::size_t begin = 0;
   for (int d = 0; d < depth; ++d) {
     const std::size_t end = vertices.size();
@@ -66,12 +77,7 @@ std::vector<int32_t> faces_within(const CornerMesh& mesh, int32_t v, int depth) 
     }
     begin = end;
   }
-  for (int32_t u : vertices) {
-    vertex_star(mesh, u, star);
-    faces.insert(faces.end(), star.begin(), star.end());
-  }
-  std::sort(faces.begin(), faces.end());
-  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  add_stars(mesh, vertices, faces);
   return faces;
 }
 
@@ -140,7 +146,7 @@ class Transfer {
   // With the flips done: keeps them when the positions as they are, or after
   // a joint move of the interior vertices next to v and `needy`, pass.
   bool settle(int32_t needy) {
-    std::vector<int32_t> movable, corners, star;
+    std::vector<int32_t> movable, corners;
     auto add = [&](int32_t u) {
       if (!mesh_.is_boundary_vertex(u) && std::find(movable.begin(), movable.end(), u) == movable.end())
         movable.push_back(u);
@@ -152,12 +158,7 @@ class Transfer {
       for (int32_t c : corners) add(mesh_.V[CornerMesh::next(c)]);
     }
     changed_ = flipped_;
-    for (int32_t u : movable) {
-      vertex_star(mesh_, u, star);
-      changed_.insert(changed_.end(), star.begin(), star.end());
-    }
-    std::sort(changed_.begin(), changed_.end());
-    changed_.erase(std::unique(changed_.begin(), changed_.end()), changed_.end());
+    add_stars(mesh_, movable, changed_);
     auto verdict = [&]() -> int32_t {
       for (int32_t f : changed_)
         if (!within_bounds(mesh_, f, ctx_.bounds)) return -1;
