@@ -267,7 +267,9 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
   // coloring, as does one left without a color.
   // A flip-then-relocate writes triangles out to ring 2 and reads ring 3.
   auto rings_of = [&](Operator o, const EffortPlan& plan) {
-    return std::max(patch_rings(o, plan.wide, plan.shake ? plan.shake_rings : 0), plan.flip ? 3 : 0);
+    const bool pulls = o == Operator::AttractorEjection || o == Operator::RepellerInjection;
+    return std::max(patch_rings(o, pulls ? plan.wide_pulls : plan.wide, plan.shake ? plan.shake_rings : 0),
+                    plan.flip ? 3 : 0);
   };
   constexpr std::size_t kChunk = 1 << 18;
   std::vector<int32_t> pending;
@@ -276,6 +278,9 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
   std::vector<int32_t> chunk, later, members;
   std::vector<Operator> ops;      // per candidate of the chunk
   std::vector<uint16_t> efforts;  // per candidate of the chunk
+  std::vector<int32_t> by_rings;  // chunk indices, by patch radius
+  std::vector<uint8_t> radius;    // per candidate of the chunk
+  std::vector<int32_t> group, group_index;  // one radius group: faces, chunk indices
   struct Outcome {
     uint8_t ok = 0, edited = 0, changed = 0;
     int64_t darts = 0;
@@ -310,155 +315,180 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
       if (chooser) chooser->choose(mesh_, chunk, ops);
       efforts.resize(chunk.size());
       for (std::size_t i = 0; i < chunk.size(); ++i) efforts[i] = static_cast<uint16_t>(effort_for(chunk[i]));
-      // The widest patch any candidate needs (mixed radii would not keep
-      // patches of different reach apart).
-      int rings = 0;
-      for (std::size_t i = 0; i < chunk.size(); ++i) rings = std::max(rings, rings_of(ops[i], plans[efforts[i]]));
-      coloring_.build(mesh_, chunk, rings);
-      std::vector<uint8_t> deferred(chunk.size(), 0);
-      if (++dirty_generation_ == 0) {
-        std::fill(dirty_.begin(), dirty_.end(), 0);
-        dirty_generation_ = 1;
+      // Candidates are colored in groups of equal patch radius, narrowest
+      // first: one coloring must use the widest radius of its candidates
+      // (mixed radii would not keep patches of different reach apart), so
+      // one escalated triangle would otherwise widen every patch of the
+      // chunk, with more colors and more deferrals. Each group is colored
+      // after the previous one has run, on the mesh as it is then.
+      radius.resize(chunk.size());
+      by_rings.resize(chunk.size());
+      for (std::size_t i = 0; i < chunk.size(); ++i) {
+        radius[i] = static_cast<uint8_t>(rings_of(ops[i], plans[efforts[i]]));
+        by_rings[i] = static_cast<int32_t>(i);
       }
-      for (int32_t color = 0; color < coloring_.colors() && !budget_spent; ++color) {
-        if (out_of_time() || (should_stop && should_stop())) {
-          stopped_ = true;
-          break;
+      std::stable_sort(by_rings.begin(), by_rings.end(), [&](int32_t a, int32_t b) { return radius[a] < radius[b]; });
+      for (std::size_t g0 = 0, g1 = 0; g0 < by_rings.size() && !stopped_ && !budget_spent; g0 = g1) {
+        const int rings = radius[by_rings[g0]];
+        group.clear();
+        group_index.clear();
+        for (g1 = g0; g1 < by_rings.size() && radius[by_rings[g1]] == rings; ++g1) {
+          const int32_t i = by_rings[g1];
+          // An earlier group may have fixed or removed it.
+          if (g0 > 0 && (!mesh_.face_alive(chunk[i]) || smallest_cosine(mesh_, chunk[i]) >= cos_bad)) continue;
+          group.push_back(chunk[i]);
+          group_index.push_back(i);
         }
-        members.clear();
-        for (std::size_t i = 0; i < chunk.size(); ++i) {
-          if (coloring_.color(i) != color) continue;
-          bool touched = false;
-          for (const int32_t* v = coloring_.patch_begin(i); v != coloring_.patch_end(i); ++v)
-            touched = touched || (static_cast<std::size_t>(*v) < dirty_.size() && dirty_[*v] == dirty_generation_);
-          if (touched)
-            deferred[i] = 1;
-          else
-            members.push_back(static_cast<int32_t>(i));
+        if (group.empty()) continue;
+        coloring_.build(mesh_, group, rings);
+        std::vector<uint8_t> deferred(group.size(), 0);
+        if (++dirty_generation_ == 0) {
+          std::fill(dirty_.begin(), dirty_.end(), 0);
+          dirty_generation_ = 1;
         }
-        if (chooser) {
-          // Mixed operators: a spent budget blocks only the operators it
-          // limits; the pass goes on with the others.
-          int64_t remove_left = budget(Operator::Ejection), add_left = budget(Operator::Injection);
-          std::size_t kept = 0;
-          for (int32_t i : members) {
-            const Operator o = ops[static_cast<std::size_t>(i)];
-            int64_t* left = removes(o) ? &remove_left : adds(o) ? &add_left : nullptr;
-            if (left && *left <= 0) continue;
-            if (left) --*left;
-            members[kept++] = i;
-          }
-          members.resize(kept);
-        } else {
-          const int64_t allowed = budget(op);
-          if (allowed <= 0) {
-            budget_spent = true;
+        for (int32_t color = 0; color < coloring_.colors() && !budget_spent; ++color) {
+          if (out_of_time() || (should_stop && should_stop())) {
+            stopped_ = true;
             break;
           }
-          if (static_cast<int64_t>(members.size()) > allowed) {
-            members.resize(static_cast<std::size_t>(allowed));
-            budget_spent = true;
-          }
-        }
-        // Each patch gets its own slots: at most two more triangles and one
-        // more vertex than it frees.
-        const int32_t n = static_cast<int32_t>(members.size());
-        const std::vector<int32_t> face_slots = mesh_.take_dead_faces(2 * n);
-        const std::vector<int32_t> vertex_slots = mesh_.take_dead_vertices(n);
-        if (boundary_.segment_of_vertex.size() < static_cast<std::size_t>(mesh_.vertex_slots()))
-          boundary_.segment_of_vertex.resize(static_cast<std::size_t>(mesh_.vertex_slots()), -1);
-        outcomes.assign(members.size(), Outcome{});
-        tbb::parallel_for(tbb::blocked_range<int32_t>(0, n, 1), [&](const tbb::blocked_range<int32_t>& range) {
-          for (int32_t j = range.begin(); j < range.end(); ++j) {
-            const int32_t t = chunk[members[j]];
-            const Operator op_t = ops[static_cast<std::size_t>(members[j])];
-            const EffortPlan& plan = plans[efforts[static_cast<std::size_t>(members[j])]];
-            const bool flip = plan.flip, relax = plan.relax, shake = plan.shake;
-            const int shake_rings = plan.shake_rings;
-            Outcome& o = outcomes[j];
-            if (!mesh_.face_alive(t) || smallest_cosine(mesh_, t) >= cos_bad) continue;
-            // A time limit is honoured inside a class too (a huge mesh's class
-            // can take long); the patches skipped are simply not attempted.
-            if (out_of_time()) continue;
-            SlotAllocator slots(mesh_, {face_slots[2 * j], face_slots[2 * j + 1]}, {vertex_slots[j]});
-            const bool pulls = op_t == Operator::AttractorEjection || op_t == Operator::RepellerInjection;
-            OperatorContext ctx{mesh_, *surface_, boundary_, plan.bounds, plan.sampler, AcceptMode::Strict,
-                                pulls ? plan.wide_pulls : plan.wide, 0, &slots};
-            RandomStream rng(options_.seed, sweep_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op_t));
-            bool ok = apply_operator(op_t, ctx, t, rng);
-            if (!ok && flip && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad)
-              ok = flip_then_relocate(ctx, t, rng, shake ? options_.assisted_tries : 0);
-            if (!ok && relax && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) {
-              ctx.mode = AcceptMode::Improving;
-              ok = apply_operator(op_t, ctx, t, rng);
-            }
-            // Still stuck after several fruitless rounds: change the
-            // neighbourhood without making anything worse.
-            if (!ok && shake && mesh_.face_alive(t)) {
-              ctx.mode = AcceptMode::Strict;
-              ok = assisted_relocation(ctx, t, options_.assisted_tries, rng);
-            }
-            // Rigid vertices (4-valent, nearly right-angled): move the vertex
-            // and its neighbours together (reach: shake_rings + 1, as shaking).
-            if (!ok && shake && mesh_.face_alive(t)) ok = joint_relocation(ctx, t, shake_rings, rng);
-            // A rigid vertex whose neighbours have no triangle to spare (a
-            // two-triangle boundary vertex beside a five-valent one): bring
-            // it one from further away by two flips, then move jointly
-            // (reach: three rings, as shaking two).
-            if (!ok && shake && shake_rings >= 2 && mesh_.face_alive(t)) ok = valence_transfer(ctx, t, rng);
-            bool shaken = false;
-            if (!ok && shake && mesh_.face_alive(t)) {
-              shaken = true;
-              shake_neighbourhood(ctx, t, shake_rings, rng);
-              ok = mesh_.face_alive(t) && smallest_cosine(mesh_, t) >= cos_bad;
-            }
-            o.ok = ok;
-            o.edited = slots.edited();
-            // A failed move leaves the mesh bit-identical; shaking may move
-            // vertices and still leave the triangle bad.
-            o.changed = ok || o.edited || shaken;
-            o.darts = ctx.darts + 1;  // +1 marks an attempt
-            o.spare_faces = slots.spare_faces();
-            o.spare_vertices = slots.spare_vertices();
-            o.face_change = slots.face_change();
-            o.vertex_change = slots.vertex_change();
-          }
-        });
-        // Settle in patch order, so the free lists are the same with any thread count.
-        if (dirty_.size() < static_cast<std::size_t>(mesh_.vertex_slots())) dirty_.resize(mesh_.vertex_slots(), 0);
-        for (int32_t j = 0; j < n; ++j) {
-          Outcome& o = outcomes[j];
-          if (o.darts == 0) {  // no longer bad when its class came
-            mesh_.return_dead_face(face_slots[2 * j]);
-            mesh_.return_dead_face(face_slots[2 * j + 1]);
-            mesh_.return_dead_vertex(vertex_slots[j]);
-            continue;
-          }
-          const std::size_t i = static_cast<std::size_t>(members[j]);
-          auto& by_op = result.by_operator[static_cast<int>(ops[i])];
-          ++by_op.attempts;
-          by_op.successes += o.ok;
-          ++result.counters.attempts;
-          result.counters.successes += o.ok;
-          report_.darts += o.darts - 1;
-          if (chooser) chooser->attempted(mesh_, i, ops[i], o.ok != 0, o.darts - 1);
-          if (o.ok)
-            history_.forget(chunk[i]);
-          else
-            history_.failed(mesh_, chunk[i]);
-          mesh_.add_live(o.face_change, o.vertex_change);
-          for (int32_t f : o.spare_faces) mesh_.return_dead_face(f);
-          for (int32_t v : o.spare_vertices) mesh_.return_dead_vertex(v);
-          if (o.edited)
+          // members: indices into the group.
+          members.clear();
+          for (std::size_t i = 0; i < group.size(); ++i) {
+            if (coloring_.color(i) != color) continue;
+            bool touched = false;
             for (const int32_t* v = coloring_.patch_begin(i); v != coloring_.patch_end(i); ++v)
-              dirty_[*v] = dirty_generation_;
-          // The patch holds every vertex the operator may have written.
-          if (o.changed) mark_touched(coloring_.patch_begin(i), coloring_.patch_end(i));
+              touched = touched || (static_cast<std::size_t>(*v) < dirty_.size() && dirty_[*v] == dirty_generation_);
+            if (touched)
+              deferred[i] = 1;
+            else
+              members.push_back(static_cast<int32_t>(i));
+          }
+          if (chooser) {
+            // Mixed operators: a spent budget blocks only the operators it
+            // limits; the pass goes on with the others.
+            int64_t remove_left = budget(Operator::Ejection), add_left = budget(Operator::Injection);
+            std::size_t kept = 0;
+            for (int32_t i : members) {
+              const Operator o = ops[static_cast<std::size_t>(group_index[i])];
+              int64_t* left = removes(o) ? &remove_left : adds(o) ? &add_left : nullptr;
+              if (left && *left <= 0) continue;
+              if (left) --*left;
+              members[kept++] = i;
+            }
+            members.resize(kept);
+          } else {
+            const int64_t allowed = budget(op);
+            if (allowed <= 0) {
+              budget_spent = true;
+              break;
+            }
+            if (static_cast<int64_t>(members.size()) > allowed) {
+              members.resize(static_cast<std::size_t>(allowed));
+              budget_spent = true;
+            }
+          }
+          // Each patch gets its own slots: at most two more triangles and one
+          // more vertex than it frees.
+          const int32_t n = static_cast<int32_t>(members.size());
+          const std::vector<int32_t> face_slots = mesh_.take_dead_faces(2 * n);
+          const std::vector<int32_t> vertex_slots = mesh_.take_dead_vertices(n);
+          if (boundary_.segment_of_vertex.size() < static_cast<std::size_t>(mesh_.vertex_slots()))
+            boundary_.segment_of_vertex.resize(static_cast<std::size_t>(mesh_.vertex_slots()), -1);
+          outcomes.assign(members.size(), Outcome{});
+          tbb::parallel_for(tbb::blocked_range<int32_t>(0, n, 1), [&](const tbb::blocked_range<int32_t>& range) {
+            for (int32_t j = range.begin(); j < range.end(); ++j) {
+              const int32_t t = group[members[j]];
+              const std::size_t in_chunk = static_cast<std::size_t>(group_index[members[j]]);
+              const Operator op_t = ops[in_chunk];
+              const EffortPlan& plan = plans[efforts[in_chunk]];
+              const bool flip = plan.flip, relax = plan.relax, shake = plan.shake;
+              const int shake_rings = plan.shake_rings;
+              Outcome& o = outcomes[j];
+              if (!mesh_.face_alive(t) || smallest_cosine(mesh_, t) >= cos_bad) continue;
+              // A time limit is honoured inside a class too (a huge mesh's class
+              // can take long); the patches skipped are simply not attempted.
+              if (out_of_time()) continue;
+              SlotAllocator slots(mesh_, {face_slots[2 * j], face_slots[2 * j + 1]}, {vertex_slots[j]});
+              const bool pulls = op_t == Operator::AttractorEjection || op_t == Operator::RepellerInjection;
+              OperatorContext ctx{mesh_, *surface_, boundary_, plan.bounds, plan.sampler, AcceptMode::Strict,
+                                  pulls ? plan.wide_pulls : plan.wide, 0, &slots};
+              RandomStream rng(options_.seed, sweep_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op_t));
+              bool ok = apply_operator(op_t, ctx, t, rng);
+              if (!ok && flip && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad)
+                ok = flip_then_relocate(ctx, t, rng, shake ? options_.assisted_tries : 0);
+              if (!ok && relax && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) {
+                ctx.mode = AcceptMode::Improving;
+                ok = apply_operator(op_t, ctx, t, rng);
+              }
+              // Still stuck after several fruitless rounds: change the
+              // neighbourhood without making anything worse.
+              if (!ok && shake && mesh_.face_alive(t)) {
+                ctx.mode = AcceptMode::Strict;
+                ok = assisted_relocation(ctx, t, options_.assisted_tries, rng);
+              }
+              // Rigid vertices (4-valent, nearly right-angled): move the vertex
+              // and its neighbours together (reach: shake_rings + 1, as shaking).
+              if (!ok && shake && mesh_.face_alive(t)) ok = joint_relocation(ctx, t, shake_rings, rng);
+              // A rigid vertex whose neighbours have no triangle to spare (a
+              // two-triangle boundary vertex beside a five-valent one): bring
+              // it one from further away by two flips, then move jointly
+              // (reach: three rings, as shaking two).
+              if (!ok && shake && shake_rings >= 2 && mesh_.face_alive(t)) ok = valence_transfer(ctx, t, rng);
+              bool shaken = false;
+              if (!ok && shake && mesh_.face_alive(t)) {
+                shaken = true;
+                shake_neighbourhood(ctx, t, shake_rings, rng);
+                ok = mesh_.face_alive(t) && smallest_cosine(mesh_, t) >= cos_bad;
+              }
+              o.ok = ok;
+              o.edited = slots.edited();
+              // A failed move leaves the mesh bit-identical; shaking may move
+              // vertices and still leave the triangle bad.
+              o.changed = ok || o.edited || shaken;
+              o.darts = ctx.darts + 1;  // +1 marks an attempt
+              o.spare_faces = slots.spare_faces();
+              o.spare_vertices = slots.spare_vertices();
+              o.face_change = slots.face_change();
+              o.vertex_change = slots.vertex_change();
+            }
+          });
+          // Settle in patch order, so the free lists are the same with any thread count.
+          if (dirty_.size() < static_cast<std::size_t>(mesh_.vertex_slots())) dirty_.resize(mesh_.vertex_slots(), 0);
+          for (int32_t j = 0; j < n; ++j) {
+            Outcome& o = outcomes[j];
+            if (o.darts == 0) {  // no longer bad when its class came
+              mesh_.return_dead_face(face_slots[2 * j]);
+              mesh_.return_dead_face(face_slots[2 * j + 1]);
+              mesh_.return_dead_vertex(vertex_slots[j]);
+              continue;
+            }
+            const std::size_t g = static_cast<std::size_t>(members[j]);  // in the group
+            const std::size_t i = static_cast<std::size_t>(group_index[g]);  // in the chunk
+            auto& by_op = result.by_operator[static_cast<int>(ops[i])];
+            ++by_op.attempts;
+            by_op.successes += o.ok;
+            ++result.counters.attempts;
+            result.counters.successes += o.ok;
+            report_.darts += o.darts - 1;
+            if (chooser) chooser->attempted(mesh_, i, ops[i], o.ok != 0, o.darts - 1);
+            if (o.ok)
+              history_.forget(chunk[i]);
+            else
+              history_.failed(mesh_, chunk[i]);
+            mesh_.add_live(o.face_change, o.vertex_change);
+            for (int32_t f : o.spare_faces) mesh_.return_dead_face(f);
+            for (int32_t v : o.spare_vertices) mesh_.return_dead_vertex(v);
+            if (o.edited)
+              for (const int32_t* v = coloring_.patch_begin(g); v != coloring_.patch_end(g); ++v)
+                dirty_[*v] = dirty_generation_;
+            // The patch holds every vertex the operator may have written.
+            if (o.changed) mark_touched(coloring_.patch_begin(g), coloring_.patch_end(g));
+          }
         }
+        // Deferred and uncolored candidates go first next time, in their order.
+        for (std::size_t i = 0; i < group.size(); ++i)
+          if (deferred[i] || coloring_.color(i) < 0) later.push_back(group[i]);
       }
-      // Deferred and uncolored candidates go first next time, in their order.
-      for (std::size_t i = 0; i < chunk.size(); ++i)
-        if (deferred[i] || coloring_.color(i) < 0) later.push_back(chunk[i]);
       later.insert(later.end(), pending.begin() + static_cast<std::ptrdiff_t>(next), pending.end());
       pending.swap(later);
     }
