@@ -20,10 +20,15 @@ find_package(nlohmann_json REQUIRED)
 
 set(NINETY_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
-# The engine: mesh, io, quality, surface index, passes, and the kernels.
+# The library: mesh, io, quality, surface index, passes, the kernels, and
+# learned scheduling (rl/: the MDP over the engine, the nets, the learners,
+# policy files; it depends on the engine, never the reverse). rl/ is in the
+# same library because the public API's default schedule ("hybrid") runs
+# the built-in per-patch policy.
 file(GLOB_RECURSE NINETY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/rl/*.cpp)
 add_library(ninety_engine STATIC ${NINETY_SOURCES})
 target_include_directories(ninety_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
@@ -40,13 +45,6 @@ target_include_directories(ninety_generate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/to
 target_link_libraries(ninety_generate PUBLIC ninety_engine)
 target_compile_options(ninety_generate PRIVATE ${NINETY_WARNINGS})
 
-# Learned operator scheduling: the MDP over the engine, the nets, the
-# learners, policy files (depends on the engine, never the reverse).
-file(GLOB NINETY_RL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rl/*.cpp)
-add_library(ninety_rl STATIC ${NINETY_RL_SOURCES})
-target_include_directories(ninety_rl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ninety_rl PUBLIC ninety_engine)
-target_compile_options(ninety_rl PRIVATE ${NINETY_WARNINGS})
 # The policy `--schedule learned` uses, embedded at build time (rl/builtin_policy.h).
 set(NINETY_BUILTIN_POLICY ${CMAKE_CURRENT_SOURCE_DIR}/bench/rl_policies/per-patch-engine-2026-12-14-avg5.json)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/rl/builtin_policy.cpp PROPERTIES
@@ -56,7 +54,7 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/rl/builtin_policy.cpp PR
 # The command-line program.
 file(GLOB NINETY_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli/*.cpp)
 add_executable(ninety ${NINETY_CLI_SOURCES})
-target_link_libraries(ninety PRIVATE ninety_engine ninety_generate ninety_rl)
+target_link_libraries(ninety PRIVATE ninety_engine ninety_generate)
 target_compile_options(ninety PRIVATE ${NINETY_WARNINGS})
 
 if(NINETY_BUILD_TESTS)
@@ -65,7 +63,7 @@ if(NINETY_BUILD_TESTS)
   include(Catch)
   file(GLOB NINETY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
   add_executable(ninety_tests ${NINETY_TEST_SOURCES})
-  target_link_libraries(ninety_tests PRIVATE ninety_engine ninety_generate ninety_rl Catch2::Catch2)
+  target_link_libraries(ninety_tests PRIVATE ninety_engine ninety_generate Catch2::Catch2)
   target_compile_options(ninety_tests PRIVATE ${NINETY_WARNINGS})
   target_compile_definitions(ninety_tests PRIVATE
     NINETY_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

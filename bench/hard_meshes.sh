@@ -9,6 +9,7 @@ cd "$(dirname "$0")/.."
 size=${1:-30000}
 limit=${2:-120}
 bin=${NINETY:-./build/ninety}  # the binary to measure
+extra=${NINETY_ARGS:-}          # more remesh options, e.g. "--schedule fixed"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 $bin gen sphere --size "$size" --seed 2 -o "$dir/mc_sphere.obj" >/dev/null
@@ -24,7 +25,7 @@ printf "| mesh | F in | obtuse in | min angle in | obtuse out | V in -> out | pa
 for f in "$dir"/*.obj; do
   case "$f" in *.out.obj) continue ;; esac
   n=$(basename "$f" .obj)
-  $bin remesh "$f" -o "$dir/$n.out.obj" --report "$dir/$n.json" --quiet --time-limit "$limit" >/dev/null 2>&1 || true
+  $bin remesh "$f" -o "$dir/$n.out.obj" --report "$dir/$n.json" --quiet --time-limit "$limit" $extra >/dev/null 2>&1 || true
   # check exits 1 when obtuse triangles are left; the verdict says what failed.
   verdict=$({ $bin check "$f" "$dir/$n.out.obj" --json || true; } | python3 -c "
 import json, sys

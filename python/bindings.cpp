@@ -187,7 +187,7 @@ PYBIND11_MODULE(_ninety, m) {
   m.def("remesh", &remesh, py::arg("V"), py::arg("F"), py::kw_only(), py::arg("max_angle") = 90.0,
         py::arg("min_angle") = py::none(), py::arg("seed") = 1, py::arg("max_passes") = 100,
         py::arg("time_limit") = 300.0, py::arg("threads") = 0, py::arg("darts") = 12,
-        py::arg("schedule") = "fixed", py::arg("relax_after") = 2,
+        py::arg("schedule") = "hybrid", py::arg("relax_after") = 2,
         py::arg("failures_per_effort") = 5, py::arg("progress") = py::none(),
         R"(Make a triangle mesh non-obtuse.
 
@@ -199,7 +199,9 @@ max_angle: every angle at most this (60..179 degrees); min_angle: new angles
 at least this (0..59), None = the input's own minimum angle; seed: the same
 input, options and seed give the same output; max_passes: rounds of the five
 operator passes; time_limit: seconds; threads: 0 = all cores; darts: darts per
-refinement level; schedule: "fixed" or "random"; relax_after: fruitless
+refinement level; schedule: "hybrid" (the fixed order for one round, then
+the built-in learned per-patch policy), "fixed", "random" or "learned";
+relax_after: fruitless
 rounds before the partial-improvement mode; failures_per_effort: failed
 attempts that raise one triangle's effort a level (0: off); progress: called after every
 operator pass with a dict (operator_pass, operator, obtuse_before,

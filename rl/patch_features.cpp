@@ -38,15 +38,17 @@ void PatchFeatures::begin_pass(const ScheduleState& state, int64_t input_vertice
 }
 
 const PatchFeatures::VertexHistory* PatchFeatures::vertex_history(const CornerMesh& mesh, int32_t v) const {
-  if (v < 0 || static_cast<std::size_t>(v) >= vertices_.size()) return nullptr;
-  const VertexHistory& h = vertices_[static_cast<std::size_t>(v)];
+  const auto it = vertices_.find(v);
+  if (it == vertices_.end()) return nullptr;
+  const VertexHistory& h = it->second;
   if (h.epoch == 0 || h.x != mesh.x[v] || h.y != mesh.y[v] || h.z != mesh.z[v]) return nullptr;
   return &h;
 }
 
 bool PatchFeatures::face_history_valid(const CornerMesh& mesh, int32_t t) const {
-  if (static_cast<std::size_t>(t) >= faces_.size()) return false;
-  const FaceHistory& f = faces_[static_cast<std::size_t>(t)];
+  const auto it = faces_.find(t);
+  if (it == faces_.end()) return false;
+  const FaceHistory& f = it->second;
   for (int k = 0; k < 3; ++k) {
     const int32_t v = mesh.V[3 * t + k];
     const VertexHistory* h = vertex_history(mesh, v);
@@ -128,10 +130,10 @@ Matrix PatchFeatures::compute(const CornerMesh& mesh, const std::vector<int32_t>
     f(11, col) = pass;
     f(12, col) = vertex_balance;
     f(13, col) = obtuse_fraction;
-    const bool face_valid = face_history_valid(mesh, t);
+    const FaceHistory* face = face_history_valid(mesh, t) ? &faces_.at(t) : nullptr;
     for (int k = 0; k < kOperatorCount; ++k) {
       const auto uk = static_cast<std::size_t>(k);
-      int at_face = face_valid ? faces_[static_cast<std::size_t>(t)].failed[uk] : 0, at_vertex = 0;
+      int at_face = face ? face->failed[uk] : 0, at_vertex = 0;
       for (int32_t u : v)
         if (const VertexHistory* h = vertex_history(mesh, u)) at_vertex = std::max<int>(at_vertex, h->failed[uk]);
       f(14 + k, col) = scaled_count(at_face);
@@ -148,15 +150,12 @@ void PatchFeatures::record(const CornerMesh& mesh, std::size_t index, Operator o
   const auto& c = candidates_[index];
   const int32_t t = c[0];
   const auto k = static_cast<std::size_t>(op);
-  if (vertices_.size() < static_cast<std::size_t>(mesh.vertex_slots()))
-    vertices_.resize(static_cast<std::size_t>(mesh.vertex_slots()));
-  if (faces_.size() < static_cast<std::size_t>(mesh.face_slots())) faces_.resize(static_cast<std::size_t>(mesh.face_slots()));
   // The face's record is kept when it still is the same triangle where it was.
   const bool face_was_valid = mesh.face_alive(t) && face_history_valid(mesh, t);
   for (int j = 1; j <= 3; ++j) {
     const int32_t u = c[static_cast<std::size_t>(j)];
     if (u < 0 || !mesh.vertex_alive(u)) continue;
-    VertexHistory& h = vertices_[static_cast<std::size_t>(u)];
+    VertexHistory& h = vertices_[u];
     if (!vertex_history(mesh, u)) {  // moved (a shake) or never seen: start afresh here
       const uint32_t epoch = h.epoch + 1;
       h = VertexHistory{};
@@ -166,7 +165,7 @@ void PatchFeatures::record(const CornerMesh& mesh, std::size_t index, Operator o
     h.failed[k] = static_cast<uint8_t>(std::min(255, h.failed[k] + 1));
   }
   if (!mesh.face_alive(t)) return;
-  FaceHistory& f = faces_[static_cast<std::size_t>(t)];
+  FaceHistory& f = faces_[t];
   if (!face_was_valid) {
     f = FaceHistory{};
     for (int j = 0; j < 3; ++j) {

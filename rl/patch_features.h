@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "engine/schedule.h"
@@ -54,8 +55,12 @@ class PatchFeatures {
   const VertexHistory* vertex_history(const CornerMesh& mesh, int32_t v) const;
   bool face_history_valid(const CornerMesh& mesh, int32_t t) const;
 
-  std::vector<VertexHistory> vertices_;
-  std::vector<FaceHistory> faces_;
+  // Kept only for the vertices and faces where an attempt failed: most of a
+  // big mesh never has a bad triangle after the first passes, so dense
+  // arrays would cost ~70 bytes per triangle (the engine's whole budget is
+  // 300) for nothing. Only looked up, never iterated: no order to depend on.
+  std::unordered_map<int32_t, VertexHistory> vertices_;
+  std::unordered_map<int32_t, FaceHistory> faces_;
   std::vector<std::array<int32_t, 4>> candidates_;  // face, then its three vertices
   ScheduleState state_;
   int64_t input_vertices_ = 1;

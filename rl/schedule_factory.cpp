@@ -7,6 +7,7 @@
 
 #include "mesh/input_error.h"
 #include "rl/builtin_policy.h"
+#include "rl/hybrid_schedule.h"
 #include "rl/learned_schedule.h"
 #include "rl/patch_schedule.h"
 
@@ -45,12 +46,13 @@ std::unique_ptr<Schedule> make_schedule(const std::string& name_or_path, uint64_
     return make_softmax_schedule(name_or_path, at, seed);
   if (name_or_path == "fixed") return std::make_unique<FixedSchedule>();
   if (name_or_path == "random") return std::make_unique<RandomSchedule>(seed);
-  if (name_or_path == "learned") {
+  if (name_or_path == "learned" || name_or_path == "hybrid") {
     // The built-in per-patch policy, read out as it was chosen (builtin_policy.h).
     auto s = std::make_unique<PatchSchedule>(
         policy_from_json(builtin_policy_json(), "the built-in policy", patch_policy_kind()), seed, "learned");
     s->temperature = kBuiltinPolicyTemperature;
-    return s;
+    if (name_or_path == "learned") return s;
+    return std::make_unique<HybridSchedule>(std::move(s), kHybridFixedRounds);
   }
   if (name_or_path == "patch-random") {
     // The per-patch control: a uniformly random allowed operator per triangle.
@@ -60,7 +62,8 @@ std::unique_ptr<Schedule> make_schedule(const std::string& name_or_path, uint64_
   }
   if (!std::filesystem::exists(name_or_path))
     throw InputError("schedule '" + name_or_path +
-                     "' is neither fixed, random, learned (the built-in policy) nor an existing policy file "
+                     "' is neither fixed, random, learned (the built-in policy), hybrid (fixed, then the built-in "
+                     "policy) nor an existing policy file "
                      "(POLICY.json from ninety train; patch-random is the per-patch control)");
   const std::string label = std::filesystem::path(name_or_path).stem().string();
   // A per-patch policy says so in its "format" field.

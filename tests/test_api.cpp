@@ -255,6 +255,13 @@ TEST_CASE("api: bad input and options throw ninety::Error with the engine's mess
   CHECK_THAT(option_error([](ninety::Options& o) { o.darts = 0; }), Catch::Contains("option darts"));
   CHECK_THAT(option_error([](ninety::Options& o) { o.schedule = "learned.policy"; }),
              Catch::Contains("unknown schedule 'learned.policy'"));
+  CHECK(ninety::Options().schedule == "hybrid");
+  for (const char* name : {"hybrid", "fixed", "random", "learned"}) {
+    ninety::Options o;
+    o.schedule = name;
+    Arrays a = octahedron();
+    CHECK_NOTHROW(ninety::remesh(a.V, a.F, o));
+  }
 
   std::vector<double> V;
   std::vector<std::int32_t> F;

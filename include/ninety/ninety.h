@@ -48,7 +48,10 @@ struct Options {
   double time_limit = 300.0; // wall-clock seconds, >= 0; the run always ends
   int threads = 0;           // worker threads, 0 = all cores (the result does not depend on it)
   int darts = 12;            // darts per refinement level of the sampler, >= 1
-  std::string schedule = "fixed";  // "fixed" (the reference order) or "random"
+  // "hybrid" (the fixed order for one round, then the built-in learned
+  // per-patch policy), "fixed" (the reference order), "random" or
+  // "learned" (the built-in policy from the first pass); see docs/rl.md.
+  std::string schedule = "hybrid";
   int relax_after = 2;       // fruitless rounds before the partial-improvement mode, >= 0
   int failures_per_effort = 5;  // failed attempts that raise one triangle's effort a level, >= 0 (0: off)
   // Optional: called after every operator pass, on the calling thread.

@@ -20,6 +20,7 @@
 #include "quality/contract_check.h"
 #include "quality/mesh_stats.h"
 #include "quality/mesh_validation.h"
+#include "rl/schedule_factory.h"
 
 #ifndef NINETY_VERSION_STRING
 #define NINETY_VERSION_STRING "0.1.0"
@@ -103,8 +104,8 @@ RemeshOptions engine_options(const Options& o) {
   check_range("darts", o.darts, 1, 100000);
   check_range("relax_after", o.relax_after, 0, 1000);
   check_range("failures_per_effort", o.failures_per_effort, 0, 1000000);
-  if (o.schedule != "fixed" && o.schedule != "random")
-    throw Error("option schedule: unknown schedule '" + o.schedule + "' (use fixed or random)");
+  if (o.schedule != "hybrid" && o.schedule != "fixed" && o.schedule != "random" && o.schedule != "learned")
+    throw Error("option schedule: unknown schedule '" + o.schedule + "' (use hybrid, fixed, random or learned)");
   RemeshOptions r;
   r.max_angle = o.max_angle;
   r.min_angle = o.min_angle >= 0 ? o.min_angle : -1.0;
@@ -150,11 +151,7 @@ Report run(const FlatMesh& input, const Options& options, std::vector<double>& V
            std::vector<std::int32_t>& F_out) {
   const RemeshOptions opt = engine_options(options);
   validate_mesh(input, kSource);
-  std::unique_ptr<Schedule> schedule;
-  if (options.schedule == "random")
-    schedule = std::make_unique<RandomSchedule>(opt.seed);
-  else
-    schedule = std::make_unique<FixedSchedule>();
+  const std::unique_ptr<Schedule> schedule = rl::make_schedule(options.schedule, opt.seed);
   Remesher remesher(input, opt);
   if (options.on_pass)
     remesher.on_pass = [&](const PassResult& pass, const ScheduleState& state) {

@@ -25,7 +25,7 @@ void usage(std::FILE* to) {
       "        [--batch B] [--lr A] [--lambda L] [--epsilon E] [--curves CSV] [--plot SVG]\n"
       "  eval --schedules fixed,random,POLICY.json... --meshes DIR|FILES [--seeds K] [--json FILE]\n"
       "  average POLICY.json POLICY.json... -o OUT.json   (one policy: the mean of the nets' outputs)\n"
-      "  (remesh --schedule fixed|random|POLICY.json picks the operator order)\n",
+      "  (remesh --schedule hybrid|fixed|random|learned|POLICY.json picks the operator order; hybrid is the default)\n",
       to);
 }
 

@@ -64,9 +64,10 @@ int remesh_command(int argc, char** argv) {
   opt.stuck_rounds_before_relaxing = static_cast<int>(args.integer("relax-after", opt.stuck_rounds_before_relaxing, 0, 1000));
   opt.failures_per_effort =
       static_cast<int>(args.integer("failures-per-effort", opt.failures_per_effort, 0, 1000000));
-  const std::string schedule_name = args.text("schedule", "fixed");
-  // fixed, random or a trained policy file (rl/schedule_factory.h); made
-  // before any work so a bad name or a corrupt policy fails at once.
+  const std::string schedule_name = args.text("schedule", "hybrid");
+  // hybrid (the default), fixed, random, learned or a trained policy file
+  // (rl/schedule_factory.h); made before any work so a bad name or a
+  // corrupt policy fails at once.
   std::unique_ptr<Schedule> schedule;
   try {
     schedule = rl::make_schedule(schedule_name, opt.seed);
