@@ -4,9 +4,17 @@
 namespace ninety::rl {
 
 Operator HybridSchedule::next(const ScheduleState& state) {
-  const Operator learned_op = learned_->next(state);  // keeps its per-run state in step
+  if (state.operator_pass == 0) {  // a new run
+    input_vertices_ = state.vertices;
+    if (learned_) learned_->begin_run(input_vertices_);
+  }
   learned_phase_ = state.operator_pass >= fixed_rounds_ * kOperatorCount;
-  return learned_phase_ ? learned_op : fixed_.next(state);
+  if (!learned_phase_) return fixed_.next(state);
+  if (!learned_) {
+    learned_ = make_learned_();
+    learned_->begin_run(input_vertices_);
+  }
+  return learned_->next(state);
 }
 
 }  // namespace ninety::rl

@@ -18,12 +18,14 @@ Policy make_patch_policy(const std::vector<int>& hidden, uint64_t seed) {
   return Policy{"per-patch", "patch-q", PatchFeatures::names(), Mlp(sizes, seed)};
 }
 
+void PatchSchedule::begin_run(int64_t input_vertices) {
+  features_.reset();
+  input_vertices_ = input_vertices;
+}
+
 Operator PatchSchedule::next(const ScheduleState& state) {
   // A run starts at pass 0: forget the previous run's history.
-  if (state.operator_pass == 0) {
-    features_.reset();
-    input_vertices_ = state.vertices;
-  }
+  if (state.operator_pass == 0) begin_run(state.vertices);
   pass_ = state.operator_pass;
   features_.begin_pass(state, input_vertices_, vertex_budget_);
   return Operator::Relocation;

@@ -38,6 +38,9 @@ class PatchSchedule : public Schedule, public PatchChooser {
   Operator next(const ScheduleState& state) override;
   std::string name() const override { return label_; }
   PatchChooser* patch_chooser() override { return this; }
+  // Starts a run on a mesh of `input_vertices` vertices (next() does this
+  // at pass 0; a schedule that hands over later calls it itself).
+  void begin_run(int64_t input_vertices);
 
   void choose(const CornerMesh& mesh, const std::vector<int32_t>& candidates, std::vector<Operator>& ops) override;
   void attempted(const CornerMesh& mesh, std::size_t index, Operator op, bool ok, int64_t darts) override;

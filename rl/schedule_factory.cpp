@@ -46,14 +46,15 @@ std::unique_ptr<Schedule> make_schedule(const std::string& name_or_path, uint64_
     return make_softmax_schedule(name_or_path, at, seed);
   if (name_or_path == "fixed") return std::make_unique<FixedSchedule>();
   if (name_or_path == "random") return std::make_unique<RandomSchedule>(seed);
-  if (name_or_path == "learned" || name_or_path == "hybrid") {
-    // The built-in per-patch policy, read out as it was chosen (builtin_policy.h).
+  // The built-in per-patch policy, read out as it was chosen (builtin_policy.h).
+  auto built_in = [seed] {
     auto s = std::make_unique<PatchSchedule>(
         policy_from_json(builtin_policy_json(), "the built-in policy", patch_policy_kind()), seed, "learned");
     s->temperature = kBuiltinPolicyTemperature;
-    if (name_or_path == "learned") return s;
-    return std::make_unique<HybridSchedule>(std::move(s), kHybridFixedRounds);
-  }
+    return s;
+  };
+  if (name_or_path == "learned") return built_in();
+  if (name_or_path == "hybrid") return std::make_unique<HybridSchedule>(built_in, kHybridFixedRounds);
   if (name_or_path == "patch-random") {
     // The per-patch control: a uniformly random allowed operator per triangle.
     auto s = std::make_unique<PatchSchedule>(make_patch_policy({1}, 0), seed, "patch-random");

@@ -47,7 +47,8 @@ Trace run(Schedule& schedule, const FlatMesh& mesh, int threads, int max_passes)
 }
 
 int64_t chosen(const HybridSchedule& s) {
-  const auto& c = s.learned().chosen;
+  if (!s.learned()) return 0;  // never reached the handoff
+  const auto& c = s.learned()->chosen;
   return std::accumulate(c.begin(), c.end(), int64_t{0});
 }
 
@@ -84,8 +85,12 @@ TEST_CASE("rl: the hybrid schedule runs the fixed order for its fixed rounds, th
   CHECK(chosen(dynamic_cast<HybridSchedule&>(*one_round)) == 0);
   CHECK(short_run.x == run(fixed, mesh, 1, 1).x);
 
-  // Deterministic: the same run with 2 threads, and with a fresh schedule.
+  CHECK(dynamic_cast<HybridSchedule&>(*one_round).learned() == nullptr);  // the policy is made at the handoff
+
+  // Deterministic: the same run with 2 threads, with a fresh schedule, and
+  // with the same schedule object again (a second run starts afresh).
   const Trace two = run(*make_schedule("hybrid", 4), mesh, 2, 4);
   CHECK(two.x == mixed.x);
   CHECK(two.ops == mixed.ops);
+  CHECK(run(hybrid, mesh, 1, 4).x == mixed.x);
 }
