@@ -1,6 +1,8 @@
 // The per-patch scheduler (see patch_schedule.h).
 #include "rl/patch_schedule.h"
 
+#include <algorithm>
+
 #include "kernels/random_stream.h"
 #include "rl/exploration.h"
 
@@ -34,7 +36,22 @@ Operator PatchSchedule::next(const ScheduleState& state) {
 void PatchSchedule::choose(const CornerMesh& mesh, const std::vector<int32_t>& candidates, std::vector<Operator>& ops) {
   if (candidates.empty()) return;
   last_features_ = features_.compute(mesh, candidates);
-  const Matrix values = policy_.net.forward(last_features_);  // one batched pass over all candidates
+  // One batched pass over the candidates, in blocks of columns: the
+  // hidden activations of an averaged net (five nets side by side: 160
+  // units a layer) would take ~2.5 KB per candidate at once, 150 MB for
+  // the 60k candidates of a 1M-triangle mesh. Columns are independent.
+  constexpr Eigen::Index kBlock = 4096;
+  const Eigen::Index n = last_features_.cols();
+  Matrix values;
+  if (n <= kBlock) {
+    values = policy_.net.forward(last_features_);
+  } else {
+    values.resize(kOperatorCount, n);
+    for (Eigen::Index b = 0; b < n; b += kBlock) {
+      const Eigen::Index w = std::min(kBlock, n - b);
+      values.middleCols(b, w) = policy_.net.forward(last_features_.middleCols(b, w));
+    }
+  }
   const Vector allowed = features_.allowed(mesh);
   const Matrix mask = allowed.replicate(1, values.cols());
   int allowed_count = 0;
