@@ -29,6 +29,38 @@ double smallest_cosine(const CornerMesh& mesh, int32_t t) {
   }
   return worst;
 }
+
+// One candidate's attempt: its operator, then the escapes its effort plan
+// allows, in order of cost. True when the triangle is no longer bad;
+// `shaken` when the last resort moved vertices (which may leave it bad).
+bool attempt_with_escapes(OperatorContext& ctx, Operator op, const EffortPlan& plan, int32_t t, double cos_bad,
+                          int assisted_tries, RandomStream& rng, bool& shaken) {
+  CornerMesh& mesh = ctx.mesh;
+  auto still_bad = [&] { return mesh.face_alive(t) && smallest_cosine(mesh, t) < cos_bad; };
+  bool ok = apply_operator(op, ctx, t, rng);
+  if (!ok && plan.flip && still_bad()) ok = flip_then_relocate(ctx, t, rng, plan.shake ? assisted_tries : 0);
+  if (!ok && plan.relax && still_bad()) {
+    ctx.mode = AcceptMode::Improving;
+    ok = apply_operator(op, ctx, t, rng);
+  }
+  if (ok || !plan.shake) return ok;
+  // Still stuck after several fruitless rounds: change the neighbourhood
+  // without making anything worse.
+  ctx.mode = AcceptMode::Strict;
+  if (mesh.face_alive(t) && assisted_relocation(ctx, t, assisted_tries, rng)) return true;
+  // Rigid vertices (4-valent, nearly right-angled): move the vertex and its
+  // neighbours together (reach: shake_rings + 1, as shaking).
+  if (mesh.face_alive(t) && joint_relocation(ctx, t, plan.shake_rings, rng)) return true;
+  // A rigid vertex whose neighbours have no triangle to spare (a
+  // two-triangle boundary vertex beside a five-valent one): bring it one
+  // from further away by two flips, then move jointly (reach: three rings,
+  // as shaking two).
+  if (plan.shake_rings >= 2 && mesh.face_alive(t) && valence_transfer(ctx, t, rng)) return true;
+  if (!mesh.face_alive(t)) return false;
+  shaken = true;
+  shake_neighbourhood(ctx, t, plan.shake_rings, rng);
+  return mesh.face_alive(t) && smallest_cosine(mesh, t) >= cos_bad;
+}
 }  // namespace
 
 // Runs body(first, last) over fixed blocks of face slots in parallel and
@@ -401,8 +433,6 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
               const std::size_t in_chunk = static_cast<std::size_t>(group_index[members[j]]);
               const Operator op_t = ops[in_chunk];
               const EffortPlan& plan = plans[efforts[in_chunk]];
-              const bool flip = plan.flip, relax = plan.relax, shake = plan.shake;
-              const int shake_rings = plan.shake_rings;
               Outcome& o = outcomes[j];
               if (!mesh_.face_alive(t) || smallest_cosine(mesh_, t) >= cos_bad) continue;
               // A time limit is honoured inside a class too (a huge mesh's class
@@ -413,33 +443,8 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
               OperatorContext ctx{mesh_, *surface_, boundary_, plan.bounds, plan.sampler, AcceptMode::Strict,
                                   pulls ? plan.wide_pulls : plan.wide, 0, &slots};
               RandomStream rng(options_.seed, sweep_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op_t));
-              bool ok = apply_operator(op_t, ctx, t, rng);
-              if (!ok && flip && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad)
-                ok = flip_then_relocate(ctx, t, rng, shake ? options_.assisted_tries : 0);
-              if (!ok && relax && mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) {
-                ctx.mode = AcceptMode::Improving;
-                ok = apply_operator(op_t, ctx, t, rng);
-              }
-              // Still stuck after several fruitless rounds: change the
-              // neighbourhood without making anything worse.
-              if (!ok && shake && mesh_.face_alive(t)) {
-                ctx.mode = AcceptMode::Strict;
-                ok = assisted_relocation(ctx, t, options_.assisted_tries, rng);
-              }
-              // Rigid vertices (4-valent, nearly right-angled): move the vertex
-              // and its neighbours together (reach: shake_rings + 1, as shaking).
-              if (!ok && shake && mesh_.face_alive(t)) ok = joint_relocation(ctx, t, shake_rings, rng);
-              // A rigid vertex whose neighbours have no triangle to spare (a
-              // two-triangle boundary vertex beside a five-valent one): bring
-              // it one from further away by two flips, then move jointly
-              // (reach: three rings, as shaking two).
-              if (!ok && shake && shake_rings >= 2 && mesh_.face_alive(t)) ok = valence_transfer(ctx, t, rng);
               bool shaken = false;
-              if (!ok && shake && mesh_.face_alive(t)) {
-                shaken = true;
-                shake_neighbourhood(ctx, t, shake_rings, rng);
-                ok = mesh_.face_alive(t) && smallest_cosine(mesh_, t) >= cos_bad;
-              }
+              const bool ok = attempt_with_escapes(ctx, op_t, plan, t, cos_bad, options_.assisted_tries, rng, shaken);
               o.ok = ok;
               o.edited = slots.edited();
               // A failed move leaves the mesh bit-identical; shaking may move
