@@ -45,10 +45,6 @@ std::size_t pieces_at_or_below(const std::vector<double>& cumulative, double r) 
   return static_cast<std::size_t>(base - cumulative.data()) + (*base <= r ? 1 : 0);
 }
 
-namespace {
-
-}  // namespace
-
 SampleResult throw_darts(const SampleDomain& domain, const std::vector<Vec3>& seeds, const SamplerOptions& options,
                          RandomStream& rng, const ScoreFunction& score, const PruneFunction& prune) {
   SampleResult best;

@@ -2,20 +2,16 @@
 // and backward() matches central finite differences of the forward pass.
 #include <catch2/catch.hpp>
 
-#include "kernels/random_stream.h"
+#include "rl_test_matrices.h"
 #include "rl/mlp.h"
 
-using ninety::RandomStream;
 using ninety::rl::Matrix;
 using ninety::rl::Mlp;
 using ninety::rl::Vector;
 
 namespace {
 Matrix random_matrix(Eigen::Index rows, Eigen::Index cols, uint64_t seed) {
-  RandomStream rng(seed, 17);
-  Matrix m(rows, cols);
-  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = 2.0 * rng.uniform() - 1.0;
-  return m;
+  return ninety::test::random_matrix(rows, cols, seed, 17);
 }
 }  // namespace
 

@@ -6,7 +6,7 @@
 
 #include <stdexcept>
 
-#include "kernels/random_stream.h"
+#include "rl_test_matrices.h"
 #include "rl/mlp_average.h"
 
 using ninety::RandomStream;
@@ -16,10 +16,7 @@ using ninety::rl::Mlp;
 
 namespace {
 Matrix random_inputs(Eigen::Index rows, Eigen::Index cols, uint64_t seed) {
-  RandomStream rng(seed, 23);
-  Matrix m(rows, cols);
-  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = 2.0 * rng.uniform() - 1.0;
-  return m;
+  return ninety::test::random_matrix(rows, cols, seed, 23);
 }
 
 // A net with nonzero biases everywhere (fresh nets have zero biases, which

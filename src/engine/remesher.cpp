@@ -299,8 +299,7 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
   // coloring, as does one left without a color.
   // A flip-then-relocate writes triangles out to ring 2 and reads ring 3.
   auto rings_of = [&](Operator o, const EffortPlan& plan) {
-    const bool pulls = o == Operator::AttractorEjection || o == Operator::RepellerInjection;
-    return std::max(patch_rings(o, pulls ? plan.wide_pulls : plan.wide, plan.shake ? plan.shake_rings : 0),
+    return std::max(patch_rings(o, plan.wide_for(o), plan.shake ? plan.shake_rings : 0),
                     plan.flip ? 3 : 0);
   };
   constexpr std::size_t kChunk = 1 << 18;
@@ -439,9 +438,8 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
               // can take long); the patches skipped are simply not attempted.
               if (out_of_time()) continue;
               SlotAllocator slots(mesh_, {face_slots[2 * j], face_slots[2 * j + 1]}, {vertex_slots[j]});
-              const bool pulls = op_t == Operator::AttractorEjection || op_t == Operator::RepellerInjection;
               OperatorContext ctx{mesh_, *surface_, boundary_, plan.bounds, plan.sampler, AcceptMode::Strict,
-                                  pulls ? plan.wide_pulls : plan.wide, 0, &slots};
+                                  plan.wide_for(op_t), 0, &slots};
               RandomStream rng(options_.seed, sweep_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op_t));
               bool shaken = false;
               const bool ok = attempt_with_escapes(ctx, op_t, plan, t, cos_bad, options_.assisted_tries, rng, shaken);

@@ -42,6 +42,10 @@ struct EffortPlan {
   bool flip = false, relax = false, shake = false, wide = false;
   bool wide_pulls = false;  // wide voids for the attractor and repeller
   int shake_rings = 1;
+  // Whether `op` uses wide voids at this level (the pulls have their own).
+  bool wide_for(Operator op) const {
+    return op == Operator::AttractorEjection || op == Operator::RepellerInjection ? wide_pulls : wide;
+  }
 };
 
 class Remesher {
