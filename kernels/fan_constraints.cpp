@@ -147,6 +147,7 @@ bool FanConstraints::excludes_triangle(Vec3 q0, Vec3 q1, Vec3 q2) const {
       in_ball = in_ball && dot(g.a - p, g.b - p) < 0;
       behind_a = behind_a && dot(p - g.a, g.e) < 0;
       behind_b = behind_b && dot(p - g.b, g.e) > 0;
+      if (!(in_ball || behind_a || behind_b)) break;  // this edge excludes none of it
     }
     if (in_ball || behind_a || behind_b) {
       last_excluder_ = i;

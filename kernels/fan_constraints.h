@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "kernels/dart_sampler.h"
 #include "kernels/void_region.h"
 #include "mesh/vec3.h"
 
@@ -58,6 +59,15 @@ class FanConstraints {
   // the outside of a slab plane). Only valid in Strict mode with max <= 90.
   bool excludes_triangle(Vec3 q0, Vec3 q1, Vec3 q2) const;
   bool can_prune() const { return mode_ == AcceptMode::Strict && bounds_.max_angle <= 90.0; }
+  // True when some point of the triangles of `domain` lies in the slab of
+  // every ring edge (where both base angles on that edge are at most 90
+  // degrees). Every acceptable point does, so false proves the void
+  // hopeless before any dart. See fan_slab_clip.cpp.
+  bool slabs_meet(const SampleDomain& domain) const;
+  // Whether slabs_meet applies: in Strict mode with max <= 90, and in a
+  // relaxed mode over a void without obtuse triangles, where "no more
+  // obtuse" means "none".
+  bool can_test_slabs() const { return old_obtuse_ == 0 && bounds_.max_angle <= 90.0; }
 
   Vec3 center() const { return center_; }  // centroid of the ring
   double radius() const { return radius_; }  // ring's distance from its centroid
@@ -66,6 +76,8 @@ class FanConstraints {
 
  private:
   double score_relaxed(Vec3 p) const;
+  // The part of triangle corner[0..2] in every slab (empty when none).
+  void clip_triangle_to_slabs(const Vec3* corner, std::vector<Vec3>& polygon) const;
 
   AngleBounds bounds_;
   AcceptMode mode_;

@@ -80,6 +80,10 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
   FanConstraints fan(mesh, region, ctx.bounds, mode);
   SampleDomain domain;
   surface_domain(ctx.surface, fan.center(), fan.radius(), fan.mean_normal(), domain);
+  // No point under the star keeps every base angle: hopeless, no dart needed.
+  if (fan.can_test_slabs() && !fan.slabs_meet(domain)) return false;
+  PruneFunction prune;
+  if (fan.can_prune()) prune = [&](Vec3 a, Vec3 b, Vec3 c) { return fan.excludes_triangle(a, b, c); };
   std::vector<Vec3> seeds;
   if (!preference) seeds.push_back(ctx.surface.closest_point(fan.center()).point);
   auto score = [&](Vec3 p) {
@@ -87,8 +91,6 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
     if (preference && std::isfinite(sc)) sc = preference(p);
     return sc;
   };
-  PruneFunction prune;
-  if (fan.can_prune()) prune = [&](Vec3 a, Vec3 b, Vec3 c) { return fan.excludes_triangle(a, b, c); };
   SampleResult r = throw_darts(domain, seeds, ctx.sampler, rng, score, prune);
   ctx.darts += r.darts;
   if (!r.found) return false;

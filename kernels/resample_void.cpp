@@ -19,10 +19,12 @@ bool resample_closed_void(OperatorContext& ctx, const VoidRegion& region, Accept
   if (mode == AcceptMode::Improving && fan.old_obtuse() == 0) return false;
   SampleDomain domain;
   surface_domain(ctx.surface, fan.center(), fan.radius(), fan.mean_normal(), domain);
-  std::vector<Vec3> seeds{ctx.surface.closest_point(fan.center()).point};
-  auto score = [&](Vec3 p) { return fan.score(p); };
+  // No point under the void keeps every base angle: hopeless, no dart needed.
+  if (fan.can_test_slabs() && !fan.slabs_meet(domain)) return false;
   PruneFunction prune;
   if (fan.can_prune()) prune = [&](Vec3 a, Vec3 b, Vec3 c) { return fan.excludes_triangle(a, b, c); };
+  std::vector<Vec3> seeds{ctx.surface.closest_point(fan.center()).point};
+  auto score = [&](Vec3 p) { return fan.score(p); };
   SampleResult r = throw_darts(domain, seeds, ctx.sampler, rng, score, prune);
   ctx.darts += r.darts;
   if (!r.found) return false;

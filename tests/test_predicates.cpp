@@ -128,6 +128,66 @@ TEST_CASE("predicates: excluded sub-triangles are exactly those inside one conve
     for (double v = 0; u + v <= 1; v += 0.25) CHECK_FALSE(std::isfinite(fan.score(q0 + u * (q1 - q0) + v * (q2 - q0))));
 }
 
+TEST_CASE("predicates: slabs meet under a regular star, not beyond its ring", "[predicates]") {
+  CornerMesh mesh = CornerMesh::from_flat(regular_fan(6));
+  VoidRegion region;
+  std::vector<int32_t> star;
+  vertex_star(mesh, 0, star);
+  REQUIRE(build_closed_void(mesh, star, region));
+  FanConstraints fan(mesh, region, bounds(90, 0), AcceptMode::Strict);
+  REQUIRE(fan.can_test_slabs());
+  SampleDomain under;
+  under.points = {{-0.1, -0.1, 0}, {0.1, -0.1, 0}, {0, 0.1, 0}};
+  CHECK(fan.slabs_meet(under));
+  // Just outside ring vertex (1, 0, 0): both edges there see an obtuse base angle.
+  SampleDomain outside;
+  outside.points = {{1.2, -0.01, 0}, {1.3, 0, 0}, {1.2, 0.01, 0}};
+  CHECK_FALSE(fan.slabs_meet(outside));
+  // A triangle reaching from outside back under the star meets them again.
+  outside.points.insert(outside.points.end(), {{1.2, 0, 0}, {0, 0.05, 0}, {0, -0.05, 0}});
+  CHECK(fan.slabs_meet(outside));
+  SampleDomain empty;
+  CHECK_FALSE(fan.slabs_meet(empty));
+}
+
+TEST_CASE("predicates: where the slabs do not meet, no point is acceptable", "[predicates][property]") {
+  // Jittered stars, off-centre apexes and random domain triangles around
+  // them: a false verdict must never hide an acceptable point (sampled), and
+  // both verdicts must occur, so the check has something to check.
+  RandomStream rng(7, 1);
+  int met = 0, not_met = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 4 + trial % 5;
+    FlatMesh flat;
+    flat.add_vertex(0.4 * (rng.uniform() - 0.5), 0.4 * (rng.uniform() - 0.5), 0);
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * M_PI * (i + 0.6 * (rng.uniform() - 0.5)) / n, r = 0.5 + rng.uniform();
+      flat.add_vertex(r * std::cos(a), r * std::sin(a), 0.2 * (rng.uniform() - 0.5));
+    }
+    for (int i = 0; i < n; ++i) flat.add_face(0, 1 + i, 1 + (i + 1) % n);
+    CornerMesh mesh = CornerMesh::from_flat(flat);
+    VoidRegion region;
+    std::vector<int32_t> star;
+    vertex_star(mesh, 0, star);
+    if (!build_closed_void(mesh, star, region)) continue;
+    FanConstraints fan(mesh, region, bounds(90, 0), AcceptMode::Strict);
+    SampleDomain domain;
+    const Vec3 c{1.5 * (rng.uniform() - 0.5), 1.5 * (rng.uniform() - 0.5), 0};
+    for (int k = 0; k < 3; ++k)
+      domain.points.push_back(c + Vec3{0.6 * (rng.uniform() - 0.5), 0.6 * (rng.uniform() - 0.5), 0.05 * rng.uniform()});
+    if (fan.slabs_meet(domain)) {
+      ++met;
+      continue;
+    }
+    ++not_met;
+    const Vec3* p = domain.points.data();
+    for (double u = 0; u <= 1; u += 0.05)
+      for (double v = 0; u + v <= 1; v += 0.05) REQUIRE_FALSE(std::isfinite(fan.score(p[0] + u * (p[1] - p[0]) + v * (p[2] - p[0]))));
+  }
+  CHECK(met > 20);
+  CHECK(not_met > 20);
+}
+
 TEST_CASE("predicates: closest points on triangles and segments", "[predicates]") {
   Vec3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
   auto near = [](Vec3 p, Vec3 q) { return norm(p - q) < 1e-15; };
