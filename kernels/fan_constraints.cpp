@@ -61,6 +61,7 @@ FanConstraints::FanConstraints(const CornerMesh& mesh, const VoidRegion& region,
   center_ = (1.0 / static_cast<double>(region.ring.size())) * sum;
   for (int32_t v : region.ring) radius_ = std::max(radius_, norm(position(mesh, v) - center_));
   mean_normal_ = normalized(mean_normal_);
+  sign_test_ = bounds_.cos_max > 0;
 
   // What the removed triangles were like matters only to the relaxed modes.
   if (mode_ == AcceptMode::Strict) return;
@@ -75,8 +76,23 @@ FanConstraints::FanConstraints(const CornerMesh& mesh, const VoidRegion& region,
   }
 }
 
+bool FanConstraints::obtuse_by_sign(Vec3 p, int32_t allowed) const {
+  // An angle above 90 degrees shows in the sign of a dot product, with no
+  // root or division; with a positive bound cosine every such angle is
+  // rejected (or counted) by the full test too, so this changes no result.
+  int32_t obtuse = 0;
+  for (int32_t i = 0; i < m_; ++i) {
+    const RingEdge& g = edges_[i];
+    const Vec3 u = g.a - p, w = g.b - p;
+    if ((dot(u, w) < 0 || dot(g.e, u) > 0 || dot(g.e, w) < 0) && ++obtuse > allowed) return true;
+  }
+  return false;
+}
+
 double FanConstraints::score(Vec3 p) const {
   if (mode_ != AcceptMode::Strict) return score_relaxed(p);
+  // Most darts miss, and most misses have an obtuse angle: decided cheaply first.
+  if (sign_test_ && obtuse_by_sign(p, 0)) return kReject;
   const double cmax = bounds_.cos_max, cmin = bounds_.cos_min;
   double worst_cos = -1.0;  // the largest cosine = the smallest angle
   for (int32_t i = 0; i < m_; ++i) {
@@ -104,6 +120,7 @@ double FanConstraints::score(Vec3 p) const {
 }
 
 double FanConstraints::score_relaxed(Vec3 p) const {
+  if (sign_test_ && obtuse_by_sign(p, old_obtuse_)) return kReject;
   const double cmin = bounds_.cos_min;
   int32_t obtuse = 0;
   double worst_cos = -1.0, largest_angle_cos = 1.0;

@@ -76,8 +76,9 @@ class FanConstraints {
 
  private:
   double score_relaxed(Vec3 p) const;
-  // The part of triangle corner[0..2] in every slab (empty when none).
-  void clip_triangle_to_slabs(const Vec3* corner, std::vector<Vec3>& polygon) const;
+  // True when more than `allowed` new triangles have an angle above 90
+  // degrees at p (decided by signs only). See score().
+  bool obtuse_by_sign(Vec3 p, int32_t allowed) const;
 
   AngleBounds bounds_;
   AcceptMode mode_;
@@ -94,6 +95,7 @@ class FanConstraints {
   Vec3 center_, mean_normal_;
   double radius_ = 0;
   int32_t old_obtuse_ = 0;
+  bool sign_test_ = false;  // the bound's cosine is positive (max angle below 90)
   double old_max_angle_ = 0;
 };
 

@@ -11,7 +11,7 @@
 // more acceptable darts), but on marching-cubes meshes that shifted the
 // operators' balance (more injections, fewer ejections) and left long tails
 // of survivors: 11-13 rounds became 59-100 on a 100k sphere.
-#include <vector>
+#include <utility>
 
 #include "kernels/fan_constraints.h"
 
@@ -19,51 +19,60 @@ namespace ninety {
 
 namespace {
 
+// At most 3 + 2m points after clipping by the 2m planes of m ring edges;
+// voids this code builds have fewer than 60 ring edges.
+constexpr int kMaxPolygon = 128;
+
+struct Polygon {
+  Vec3 p[kMaxPolygon];
+  int n = 0;
+};
+
 // Keeps the part of convex polygon `in` where dot(x - origin, dir) >= 0.
-void clip_polygon(const std::vector<Vec3>& in, Vec3 origin, Vec3 dir, std::vector<Vec3>& out) {
-  out.clear();
-  const std::size_t n = in.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 p = in[i], q = in[(i + 1) % n];
+void clip_polygon(const Polygon& in, Vec3 origin, Vec3 dir, Polygon& out) {
+  out.n = 0;
+  for (int i = 0; i < in.n; ++i) {
+    const Vec3 p = in.p[i], q = in.p[i + 1 == in.n ? 0 : i + 1];
     const double dp = dot(p - origin, dir), dq = dot(q - origin, dir);
-    if (dp >= 0) out.push_back(p);
+    if (dp >= 0) out.p[out.n++] = p;
     // The edge crosses the plane: add the crossing point.
-    if ((dp >= 0) != (dq >= 0)) out.push_back(p + (dp / (dp - dq)) * (q - p));
+    if ((dp >= 0) != (dq >= 0)) out.p[out.n++] = p + (dp / (dp - dq)) * (q - p);
   }
 }
 
 }  // namespace
 
-void FanConstraints::clip_triangle_to_slabs(const Vec3* corner, std::vector<Vec3>& polygon) const {
-  thread_local std::vector<Vec3> scratch;
-  polygon.assign(corner, corner + 3);
-  for (int32_t i = 0; i < m_ && polygon.size() >= 3; ++i) {
-    const RingEdge& g = edges_[i];
-    // Inside the slab of edge a -> b: past the plane through a, before the one through b.
-    const Vec3 back = -1.0 * g.e;
-    bool inside_a = true, inside_b = true;
-    for (const Vec3& p : polygon) {
-      inside_a = inside_a && dot(p - g.a, g.e) >= 0;
-      inside_b = inside_b && dot(p - g.b, back) >= 0;
-    }
-    if (!inside_a) {
-      clip_polygon(polygon, g.a, g.e, scratch);
-      polygon.swap(scratch);
-    }
-    if (!inside_b && polygon.size() >= 3) {
-      clip_polygon(polygon, g.b, back, scratch);
-      polygon.swap(scratch);
-    }
-  }
-  if (polygon.size() < 3) polygon.clear();
-}
-
 bool FanConstraints::slabs_meet(const SampleDomain& domain) const {
   if (domain.arity != 3) return true;
-  thread_local std::vector<Vec3> polygon;
+  if (2 * m_ + 3 > kMaxPolygon) return true;  // no verdict: let the darts decide
+  thread_local Polygon buffers[2];  // not on the stack: Vec3 zero-initialises
+  int32_t last_cut = 0;  // the edge that emptied the last triangle empties most others too
   for (std::size_t t = 0; t < domain.size(); ++t) {
-    clip_triangle_to_slabs(&domain.points[3 * t], polygon);
-    if (!polygon.empty()) return true;
+    Polygon* polygon = &buffers[0];
+    Polygon* scratch = &buffers[1];
+    polygon->n = 3;
+    for (int k = 0; k < 3; ++k) polygon->p[k] = domain.points[3 * t + k];
+    for (int32_t step = 0; step < m_ && polygon->n >= 3; ++step) {
+      const int32_t i = (last_cut + step) % m_;
+      const RingEdge& g = edges_[i];
+      // Inside the slab of edge a -> b: past the plane through a, before the one through b.
+      const Vec3 back = -1.0 * g.e;
+      bool inside_a = true, inside_b = true;
+      for (int k = 0; k < polygon->n; ++k) {
+        inside_a = inside_a && dot(polygon->p[k] - g.a, g.e) >= 0;
+        inside_b = inside_b && dot(polygon->p[k] - g.b, back) >= 0;
+      }
+      if (!inside_a) {
+        clip_polygon(*polygon, g.a, g.e, *scratch);
+        std::swap(polygon, scratch);
+      }
+      if (!inside_b && polygon->n >= 3) {
+        clip_polygon(*polygon, g.b, back, *scratch);
+        std::swap(polygon, scratch);
+      }
+      if (polygon->n < 3) last_cut = i;
+    }
+    if (polygon->n >= 3) return true;
   }
   return false;
 }
