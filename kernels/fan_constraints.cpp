@@ -120,7 +120,7 @@ double FanConstraints::score(Vec3 p) const {
 }
 
 double FanConstraints::score_relaxed(Vec3 p) const {
-  if (sign_test_ && obtuse_by_sign(p, old_obtuse_)) return kReject;
+  if (sign_test_ && obtuse_by_sign(p, allowed_obtuse())) return kReject;
   const double cmin = bounds_.cos_min;
   int32_t obtuse = 0;
   double worst_cos = -1.0, largest_angle_cos = 1.0;

@@ -54,20 +54,28 @@ class FanConstraints {
   // (the smallest angle created, penalised by obtuse triangles in the
   // relaxed modes).
   double score(Vec3 p) const;
+  // How many new triangles may be obtuse: none in Strict mode, as many as
+  // the removed ones had in NonWorsening mode, one fewer in Improving mode.
+  int32_t allowed_obtuse() const {
+    return mode_ == AcceptMode::Strict ? 0 : mode_ == AcceptMode::NonWorsening ? old_obtuse_ : old_obtuse_ - 1;
+  }
   // True when no point of triangle (q0, q1, q2) can be acceptable because it
   // lies wholly inside one exclusion region (a convex one: a diametral ball or
-  // the outside of a slab plane). Only valid in Strict mode with max <= 90.
+  // the outside of a slab plane). Only valid when can_prune().
   bool excludes_triangle(Vec3 q0, Vec3 q1, Vec3 q2) const;
-  bool can_prune() const { return mode_ == AcceptMode::Strict && bounds_.max_angle <= 90.0; }
+  // Pruning needs every new triangle non-obtuse; it pays in Strict mode and
+  // in an Improving one that must leave none (a relaxed pull's pool, never
+  // refined so far, would be refined at a cost above the darts it saves).
+  bool can_prune() const {
+    return allowed_obtuse() <= 0 && mode_ != AcceptMode::NonWorsening && bounds_.max_angle <= 90.0;
+  }
   // True when some point of the triangles of `domain` lies in the slab of
   // every ring edge (where both base angles on that edge are at most 90
-  // degrees). Every acceptable point does, so false proves the void
-  // hopeless before any dart. See fan_slab_clip.cpp.
+  // degrees). When no new triangle may be obtuse every acceptable point
+  // does, so false proves the void hopeless before any dart. See
+  // fan_slab_clip.cpp.
   bool slabs_meet(const SampleDomain& domain) const;
-  // Whether slabs_meet applies: in Strict mode with max <= 90, and in a
-  // relaxed mode over a void without obtuse triangles, where "no more
-  // obtuse" means "none".
-  bool can_test_slabs() const { return old_obtuse_ == 0 && bounds_.max_angle <= 90.0; }
+  bool can_test_slabs() const { return allowed_obtuse() <= 0 && bounds_.max_angle <= 90.0; }
 
   Vec3 center() const { return center_; }  // centroid of the ring
   double radius() const { return radius_; }  // ring's distance from its centroid

@@ -150,6 +150,36 @@ TEST_CASE("predicates: slabs meet under a regular star, not beyond its ring", "[
   CHECK_FALSE(fan.slabs_meet(empty));
 }
 
+TEST_CASE("predicates: the slab verdict and pruning apply exactly when no new triangle may be obtuse", "[predicates]") {
+  // A hexagon star whose centre sits near one ring edge: the triangle on
+  // that edge is obtuse at the centre, the others are not.
+  FlatMesh flat = regular_fan(6);
+  flat.x[0] = 0.40;
+  flat.y[0] = 0.23;
+  CornerMesh mesh = CornerMesh::from_flat(flat);
+  VoidRegion region;
+  std::vector<int32_t> star;
+  vertex_star(mesh, 0, star);
+  REQUIRE(build_closed_void(mesh, star, region));
+  FanConstraints strict(mesh, region, bounds(90, 0), AcceptMode::Strict);
+  FanConstraints keep(mesh, region, bounds(90, 0), AcceptMode::NonWorsening);
+  FanConstraints improve(mesh, region, bounds(90, 0), AcceptMode::Improving);
+  REQUIRE(keep.old_obtuse() == 1);
+  CHECK(strict.allowed_obtuse() == 0);
+  CHECK(keep.allowed_obtuse() == 1);
+  CHECK(improve.allowed_obtuse() == 0);
+  CHECK(strict.can_test_slabs());
+  CHECK_FALSE(keep.can_test_slabs());  // one obtuse triangle may stay
+  CHECK(improve.can_test_slabs());     // must leave none
+  CHECK(strict.can_prune());
+  CHECK(improve.can_prune());
+  CHECK_FALSE(keep.can_prune());
+  // Wider bounds than 90 degrees: no slab or ball argument holds.
+  FanConstraints wide(mesh, region, bounds(100, 0), AcceptMode::Strict);
+  CHECK_FALSE(wide.can_test_slabs());
+  CHECK_FALSE(wide.can_prune());
+}
+
 TEST_CASE("predicates: where the slabs do not meet, no point is acceptable", "[predicates][property]") {
   // Jittered stars, off-centre apexes and random domain triangles around
   // them: a false verdict must never hide an acceptable point (sampled), and
