@@ -91,12 +91,14 @@ RTCPointQuery make_query(Vec3 c, float radius) {
 
 }  // namespace
 
-SurfaceIndex::SurfaceIndex(const FlatMesh& input) : input_(input), embree_(new Embree) {
-  const std::size_t nv = input_.num_vertices(), nf = input_.num_faces();
+SurfaceIndex::SurfaceIndex(const FlatMesh& input) : embree_(new Embree) {
+  const std::size_t nv = input.num_vertices(), nf = input.num_faces();
   double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  xyz_.resize(3 * nv);
   for (std::size_t i = 0; i < nv; ++i) {
-    const double p[3] = {input_.x[i], input_.y[i], input_.z[i]};
+    const double p[3] = {input.x[i], input.y[i], input.z[i]};
     for (int k = 0; k < 3; ++k) {
+      xyz_[3 * i + k] = p[k];
       lo[k] = std::min(lo[k], p[k]);
       hi[k] = std::max(hi[k], p[k]);
     }
@@ -105,13 +107,15 @@ SurfaceIndex::SurfaceIndex(const FlatMesh& input) : input_(input), embree_(new E
                                   (hi[2] - lo[2]) * (hi[2] - lo[2]))
                       : 0.0;
 
-  normals_.resize(3 * nf);
+  triangles_.resize(nf);
   for (std::size_t t = 0; t < nf; ++t) {
+    Triangle& tri = triangles_[t];
+    for (int k = 0; k < 3; ++k) tri.corner[k] = input.faces[3 * t + k];
     const auto ti = static_cast<int32_t>(t);
     const Vec3 n = normalized(cross(corner(ti, 1) - corner(ti, 0), corner(ti, 2) - corner(ti, 0)));
-    normals_[3 * t] = static_cast<float>(n.x);
-    normals_[3 * t + 1] = static_cast<float>(n.y);
-    normals_[3 * t + 2] = static_cast<float>(n.z);
+    tri.normal[0] = static_cast<float>(n.x);
+    tri.normal[1] = static_cast<float>(n.y);
+    tri.normal[2] = static_cast<float>(n.z);
   }
 
   embree_->device = rtcNewDevice(nullptr);
@@ -123,14 +127,10 @@ SurfaceIndex::SurfaceIndex(const FlatMesh& input) : input_(input), embree_(new E
   RTCGeometry geom = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                          3 * sizeof(float), nv));
-  for (std::size_t i = 0; i < nv; ++i) {
-    vb[3 * i] = static_cast<float>(input_.x[i]);
-    vb[3 * i + 1] = static_cast<float>(input_.y[i]);
-    vb[3 * i + 2] = static_cast<float>(input_.z[i]);
-  }
-  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                            3 * sizeof(unsigned), nf));
-  for (std::size_t i = 0; i < 3 * nf; ++i) ib[i] = static_cast<unsigned>(input_.faces[i]);
+  for (std::size_t i = 0; i < 3 * nv; ++i) vb[i] = static_cast<float>(xyz_[i]);
+  // The triangle records are the index buffer (corners first, by stride).
+  rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, triangles_.data(), 0,
+                             sizeof(Triangle), nf);
   rtcCommitGeometry(geom);
   rtcAttachGeometry(embree_->triangles, geom);
   rtcReleaseGeometry(geom);
@@ -143,17 +143,15 @@ SurfaceIndex::SurfaceIndex(const FlatMesh& input) : input_(input), embree_(new E
   // the boundary, in the order one global sort of the edges would give, at a
   // third of its cost on a million triangles.
   std::vector<uint32_t> first_of(nv + 1, 0);
-  auto low = [&](std::size_t c) {
-    return std::min(input_.faces[c], input_.faces[3 * (c / 3) + (c + 1) % 3]);
-  };
+  auto low = [&](std::size_t c) { return std::min(input.faces[c], input.faces[3 * (c / 3) + (c + 1) % 3]); };
   for (std::size_t c = 0; c < 3 * nf; ++c) ++first_of[static_cast<std::size_t>(low(c)) + 1];
   for (std::size_t v = 0; v < nv; ++v) first_of[v + 1] += first_of[v];
   std::vector<uint64_t> bucket(3 * nf);
   {
     std::vector<uint32_t> fill(first_of.begin(), first_of.end() - 1);
     for (std::size_t c = 0; c < 3 * nf; ++c) {
-      const uint64_t a = static_cast<uint32_t>(input_.faces[c]);
-      const uint64_t b = static_cast<uint32_t>(input_.faces[3 * (c / 3) + (c + 1) % 3]);
+      const uint64_t a = static_cast<uint32_t>(input.faces[c]);
+      const uint64_t b = static_cast<uint32_t>(input.faces[3 * (c / 3) + (c + 1) % 3]);
       bucket[fill[static_cast<std::size_t>(std::min(a, b))]++] = (std::max(a, b) << 1) | (a > b ? 1u : 0u);
     }
   }

@@ -35,23 +35,34 @@ class SurfaceIndex {
   // Distance from p to the input boundary polyline (infinity without boundary).
   double distance_to_boundary(Vec3 p) const;
 
-  Vec3 vertex(int32_t v) const { return {input_.x[v], input_.y[v], input_.z[v]}; }
-  Vec3 corner(int32_t t, int k) const { return vertex(input_.faces[3 * t + k]); }
+  Vec3 vertex(int32_t v) const {
+    const double* p = &xyz_[3 * static_cast<std::size_t>(v)];
+    return {p[0], p[1], p[2]};
+  }
+  Vec3 corner(int32_t t, int k) const { return vertex(triangles_[t].corner[k]); }
   // Unit normal, kept in single precision: it only steers which input
   // triangles a sample may land on, never where the sample is.
   Vec3 triangle_normal(int32_t t) const {
-    return {normals_[3 * t], normals_[3 * t + 1], normals_[3 * t + 2]};
+    const float* n = triangles_[t].normal;
+    return {n[0], n[1], n[2]};
   }
-  const FlatMesh& input() const { return input_; }
   // Boundary edges of the input as vertex pairs, oriented as in their face.
   const std::vector<int32_t>& boundary_segments() const { return boundary_segments_; }
   double bbox_diagonal() const { return bbox_diagonal_; }
 
  private:
   struct Embree;
-  FlatMesh input_;
+  // Queries touch a few triangles anywhere in a big input, so what one
+  // triangle needs is kept together: its corners and normal in one record
+  // (also Embree's index buffer, by stride), each vertex's x, y, z side by
+  // side. Separate arrays cost a cache miss each per triangle.
+  struct Triangle {
+    int32_t corner[3];
+    float normal[3];
+  };
+  std::vector<Triangle> triangles_;
+  std::vector<double> xyz_;                 // 3 per input vertex
   std::vector<int32_t> boundary_segments_;  // 2 per segment
-  std::vector<float> normals_;              // 3 per input triangle
   double bbox_diagonal_ = 0;
   std::unique_ptr<Embree> embree_;
 };
