@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "kernels/boundary_path.h"
+#include "kernels/hopeless_star_memo.h"
 #include "kernels/operator.h"
 #include "kernels/surface_domain.h"
 
@@ -78,10 +79,19 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
   VoidRegion region;
   if (!interior_star_void(mesh, v, region)) return false;
   FanConstraints fan(mesh, region, ctx.bounds, mode);
+  // No point under the star keeps every base angle: hopeless, no dart needed.
+  thread_local std::vector<Vec3> star;
+  if (fan.can_test_slabs()) {
+    star.assign(1, position(mesh, v));
+    for (int32_t w : region.ring) star.push_back(position(mesh, w));
+    if (HopelessStarMemo::known(v, star)) return false;
+  }
   SampleDomain domain;
   surface_domain(ctx.surface, fan.center(), fan.radius(), fan.mean_normal(), domain);
-  // No point under the star keeps every base angle: hopeless, no dart needed.
-  if (fan.can_test_slabs() && !fan.slabs_meet(domain)) return false;
+  if (fan.can_test_slabs() && !fan.slabs_meet(domain)) {
+    HopelessStarMemo::remember(v, star);
+    return false;
+  }
   PruneFunction prune;
   if (fan.can_prune()) prune = [&](Vec3 a, Vec3 b, Vec3 c) { return fan.excludes_triangle(a, b, c); };
   std::vector<Vec3> seeds;
