@@ -95,7 +95,8 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
   PruneFunction prune;
   if (fan.can_prune()) prune = [&](Vec3 a, Vec3 b, Vec3 c) { return fan.excludes_triangle(a, b, c); };
   std::vector<Vec3> seeds;
-  if (!preference) seeds.push_back(ctx.surface.closest_point(fan.center()).point);
+  // The ring lies on the surface, within fan.radius() of its centre.
+  if (!preference) seeds.push_back(ctx.surface.closest_point(fan.center(), fan.radius()).point);
   auto score = [&](Vec3 p) {
     double sc = fan.score(p);
     if (preference && std::isfinite(sc)) sc = preference(p);
@@ -120,7 +121,8 @@ bool pull_vertex(OperatorContext& ctx, int32_t v, Vec3 target, const Preference&
   // The farthest of a few steps toward the target, each projected on the
   // input surface, that makes nothing worse.
   for (double step : {1.0, 0.5, 0.25, 0.125}) {
-    const Vec3 q = ctx.surface.closest_point(from + step * (target - from)).point;
+    // v itself lies on the surface, step * |target - from| away.
+    const Vec3 q = ctx.surface.closest_point(from + step * (target - from), step * norm(target - from)).point;
     ++ctx.darts;
     if (!std::isfinite(fan.score(q)) || !std::isfinite(preference(q))) continue;
     mesh.x[v] = q.x;

@@ -23,7 +23,8 @@ bool resample_closed_void(OperatorContext& ctx, const VoidRegion& region, Accept
   if (fan.can_test_slabs() && !fan.slabs_meet(domain)) return false;
   PruneFunction prune;
   if (fan.can_prune()) prune = [&](Vec3 a, Vec3 b, Vec3 c) { return fan.excludes_triangle(a, b, c); };
-  std::vector<Vec3> seeds{ctx.surface.closest_point(fan.center()).point};
+  // The ring lies on the surface, within fan.radius() of its centre.
+  std::vector<Vec3> seeds{ctx.surface.closest_point(fan.center(), fan.radius()).point};
   auto score = [&](Vec3 p) { return fan.score(p); };
   SampleResult r = throw_darts(domain, seeds, ctx.sampler, rng, score, prune);
   ctx.darts += r.darts;

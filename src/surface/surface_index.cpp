@@ -218,8 +218,18 @@ void SurfaceIndex::segments_near(Vec3 center, double radius, std::vector<int32_t
 }
 
 SurfaceIndex::Closest SurfaceIndex::closest_point(Vec3 p) const {
+  return closest_point(p, std::numeric_limits<double>::infinity());
+}
+
+SurfaceIndex::Closest SurfaceIndex::closest_point(Vec3 p, double within) const {
   ClosestQuery cq{this, p, {}, std::numeric_limits<double>::infinity()};
-  RTCPointQuery q = make_query(p, std::numeric_limits<float>::infinity());
+  // Padded like a ball query, and relatively, so that rounding to float (and
+  // a mesh vertex a rounding error off the surface) cannot leave the closest
+  // triangle outside.
+  const float radius = std::isfinite(within)
+                           ? static_cast<float>(within * 1.001 + 1e-6 * bbox_diagonal_)
+                           : std::numeric_limits<float>::infinity();
+  RTCPointQuery q = make_query(p, radius);
   RTCPointQueryContext ctx;
   rtcInitPointQueryContext(&ctx);
   rtcPointQuery(embree_->triangles, &q, &ctx, closest_primitive, &cq);

@@ -32,6 +32,10 @@ class SurfaceIndex {
   };
   // The closest point of the input surface to p (exact, double precision).
   Closest closest_point(Vec3 p) const;
+  // The same, when some point of the surface is known to lie within
+  // `within` of p (a mesh vertex, say): the search starts from that ball
+  // instead of the whole surface. The same result as closest_point(p).
+  Closest closest_point(Vec3 p, double within) const;
   // Distance from p to the input boundary polyline (infinity without boundary).
   double distance_to_boundary(Vec3 p) const;
 
