@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "io/read_mesh.h"
 #include "kernels/dart_sampler.h"
 #include "kernels/fan_constraints.h"
 #include "kernels/random_stream.h"
@@ -243,6 +244,29 @@ TEST_CASE("predicates: surface index finds triangles and closest points", "[pred
   // The lattice is open: its boundary is four sides long.
   CHECK(index.boundary_segments().size() / 2 == 2 * (5 + 5));
   CHECK(index.distance_to_boundary({0.1, 2.0, 0.0}) == Approx(0.1).margin(0.3));
+}
+
+TEST_CASE("predicates: a closest-point search from a known ball finds what the full search finds", "[predicates]") {
+  // A curved surface (the femur), query points off it, and as the bound
+  // the distance to one of its vertices: the triangle, point and distance
+  // must be exactly the full search's.
+  const FlatMesh m = read_mesh(test::bundled("dr_femur.obj"));
+  SurfaceIndex index(m);
+  RandomStream rng(11, 3);
+  const double scale = index.bbox_diagonal();
+  for (int trial = 0; trial < 500; ++trial) {
+    const int32_t v = static_cast<int32_t>(rng.next() % m.num_vertices());
+    const Vec3 on = index.vertex(v);
+    const Vec3 p = on + Vec3{0.02 * scale * (rng.uniform() - 0.5), 0.02 * scale * (rng.uniform() - 0.5),
+                             0.02 * scale * (rng.uniform() - 0.5)};
+    const auto full = index.closest_point(p);
+    const auto bounded = index.closest_point(p, norm(on - p));
+    REQUIRE(bounded.triangle == full.triangle);
+    REQUIRE(bounded.point.x == full.point.x);
+    REQUIRE(bounded.point.y == full.point.y);
+    REQUIRE(bounded.point.z == full.point.z);
+    REQUIRE(bounded.distance == full.distance);
+  }
 }
 
 TEST_CASE("predicates: the random stream is keyed and uniform", "[predicates]") {
