@@ -65,8 +65,10 @@ SampleResult throw_darts(const SampleDomain& domain, const std::vector<Vec3>& se
   // The pool is the caller's domain until a refinement replaces it, and its
   // cumulative measure is recomputed only then.
   const SampleDomain* current = &domain;
-  SampleDomain refined, children;
-  std::vector<double> cumulative;
+  // Scratch kept per thread: a sample is a few microseconds, an allocation
+  // a good part of one. (`domain` may not be one of these: it is the caller's.)
+  thread_local SampleDomain refined, children, kept;
+  thread_local std::vector<double> cumulative;
   double total = 0;
   bool measured = false;
   for (int level = 0; level <= options.levels && current->size() > 0; ++level) {
@@ -106,7 +108,7 @@ SampleResult throw_darts(const SampleDomain& domain, const std::vector<Vec3>& se
     // Keep the pool bounded: take an evenly spread subset.
     const std::size_t cap = static_cast<std::size_t>(options.max_pool);
     if (children.size() > cap) {
-      SampleDomain kept;
+      kept.clear();
       kept.arity = children.arity;
       const std::size_t offset = rng.next() % children.size();
       for (std::size_t j = 0; j < cap; ++j) {

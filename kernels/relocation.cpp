@@ -19,7 +19,7 @@ constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
 // The void of an interior vertex: its star, with v the only vertex inside.
 bool interior_star_void(const CornerMesh& mesh, int32_t v, VoidRegion& region) {
-  std::vector<int32_t> star;
+  thread_local std::vector<int32_t> star;  // scratch: no allocation per call
   vertex_star(mesh, v, star);
   return build_closed_void(mesh, star, region) && region.interior.size() == 1;
 }
@@ -76,7 +76,11 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
                      const Preference& preference) {
   CornerMesh& mesh = ctx.mesh;
   if (mesh.is_boundary_vertex(v)) return relocate_boundary_vertex(ctx, v, mode, rng, preference);
-  VoidRegion region;
+  // Scratch kept per thread (a relocation never runs inside another one):
+  // an attempt is a few microseconds, and these were a dozen allocations.
+  thread_local VoidRegion region;
+  thread_local SampleDomain domain;
+  thread_local std::vector<Vec3> seeds;
   if (!interior_star_void(mesh, v, region)) return false;
   FanConstraints fan(mesh, region, ctx.bounds, mode);
   // No point under the star keeps every base angle: hopeless, no dart needed.
@@ -86,7 +90,6 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
     for (int32_t w : region.ring) star.push_back(position(mesh, w));
     if (HopelessStarMemo::known(v, star)) return false;
   }
-  SampleDomain domain;
   surface_domain(ctx.surface, fan.center(), fan.radius(), fan.mean_normal(), domain);
   if (fan.can_test_slabs() && !fan.slabs_meet(domain)) {
     HopelessStarMemo::remember(v, star);
@@ -94,7 +97,7 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
   }
   PruneFunction prune;
   if (fan.can_prune()) prune = [&](Vec3 a, Vec3 b, Vec3 c) { return fan.excludes_triangle(a, b, c); };
-  std::vector<Vec3> seeds;
+  seeds.clear();
   // The ring lies on the surface, within fan.radius() of its centre.
   if (!preference) seeds.push_back(ctx.surface.closest_point(fan.center(), fan.radius()).point);
   auto score = [&](Vec3 p) {
@@ -114,7 +117,7 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
 bool pull_vertex(OperatorContext& ctx, int32_t v, Vec3 target, const Preference& preference) {
   CornerMesh& mesh = ctx.mesh;
   if (mesh.is_boundary_vertex(v)) return false;
-  VoidRegion region;
+  thread_local VoidRegion region;  // scratch, as in relocate_vertex
   if (!interior_star_void(mesh, v, region)) return false;
   FanConstraints fan(mesh, region, ctx.bounds, AcceptMode::NonWorsening);
   const Vec3 from = position(mesh, v);

@@ -17,7 +17,8 @@ int32_t refill_with(OperatorContext& ctx, const VoidRegion& region, Vec3 p) {
 bool resample_closed_void(OperatorContext& ctx, const VoidRegion& region, AcceptMode mode, RandomStream& rng) {
   FanConstraints fan(ctx.mesh, region, ctx.bounds, mode);
   if (mode == AcceptMode::Improving && fan.old_obtuse() == 0) return false;
-  SampleDomain domain;
+  // Scratch kept per thread (a resample never runs inside another one).
+  thread_local SampleDomain domain;
   surface_domain(ctx.surface, fan.center(), fan.radius(), fan.mean_normal(), domain);
   // No point under the void keeps every base angle: hopeless, no dart needed.
   if (fan.can_test_slabs() && !fan.slabs_meet(domain)) return false;
@@ -41,15 +42,15 @@ bool resample_closed_void(OperatorContext& ctx, const VoidRegion& region, Accept
 bool eject_edge(OperatorContext& ctx, int32_t u, int32_t v, AcceptMode mode, RandomStream& rng) {
   const CornerMesh& mesh = ctx.mesh;
   if (mesh.is_boundary_vertex(u) || mesh.is_boundary_vertex(v)) return false;
-  std::vector<int32_t> faces;
+  thread_local std::vector<int32_t> faces;  // scratch
+  thread_local VoidRegion region;
   edge_star(mesh, u, v, faces);
-  VoidRegion region;
   if (!build_closed_void(mesh, faces, region) || region.interior.size() != 2) return false;
   return resample_closed_void(ctx, region, mode, rng);
 }
 
 bool inject_into(OperatorContext& ctx, const std::vector<int32_t>& faces, AcceptMode mode, RandomStream& rng) {
-  VoidRegion region;
+  thread_local VoidRegion region;  // scratch
   if (!build_closed_void(ctx.mesh, faces, region) || !region.interior.empty()) return false;
   return resample_closed_void(ctx, region, mode, rng);
 }

@@ -18,7 +18,7 @@ void vertex_star(const CornerMesh& mesh, int32_t v, std::vector<int32_t>& faces)
 }
 
 void edge_star(const CornerMesh& mesh, int32_t u, int32_t v, std::vector<int32_t>& faces) {
-  std::vector<int32_t> star_v;
+  thread_local std::vector<int32_t> star_v;  // scratch: no allocation per call
   vertex_star(mesh, u, faces);
   vertex_star(mesh, v, star_v);
   for (int32_t t : star_v)
@@ -38,7 +38,8 @@ bool build_closed_void(const CornerMesh& mesh, const std::vector<int32_t>& faces
     int32_t from, to, outside;
     Vec3 normal;
   };
-  std::vector<Edge> edges;
+  thread_local std::vector<Edge> edges;  // scratch: no allocation per call
+  edges.clear();
   for (int32_t t : faces) {
     Vec3 n = face_normal(mesh, t);
     for (int k = 0; k < 3; ++k) {
