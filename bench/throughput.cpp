@@ -73,6 +73,19 @@ std::string arg(int argc, char** argv, const std::string& name, const std::strin
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Every option takes a value; anything else is a mistake worth saying so
+  // (a typo must not start an hour of benchmarks with the defaults).
+  const std::vector<std::string> known{"--runs", "--data", "--sizes", "--time-limit", "--only", "--cli"};
+  for (int i = 1; i < argc; i += 2)
+    if (std::find(known.begin(), known.end(), argv[i]) == known.end() || i + 1 >= argc) {
+      std::fprintf(stderr,
+                   "usage: ninety_bench [--runs 3] [--data DIR] [--sizes 1000000,5000000] [--time-limit SEC] "
+                   "[--only NAME] [--cli PATH]\n%s: %s\n",
+                   argv[0], i + 1 >= argc && std::find(known.begin(), known.end(), argv[i]) != known.end()
+                                ? ("option " + std::string(argv[i]) + " needs a value").c_str()
+                                : ("unknown option " + std::string(argv[i])).c_str());
+      return 2;
+    }
   const int runs = std::stoi(arg(argc, argv, "--runs", "3"));
   const std::string data = arg(argc, argv, "--data", "../shared/data/meshimp");
   const std::string sizes = arg(argc, argv, "--sizes", "1000000,5000000");
