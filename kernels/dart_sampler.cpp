@@ -69,6 +69,7 @@ SampleResult throw_darts(const SampleDomain& domain, const std::vector<Vec3>& se
   // a good part of one. (`domain` may not be one of these: it is the caller's.)
   thread_local SampleDomain refined, children, kept;
   thread_local std::vector<double> cumulative;
+  thread_local std::vector<Vec3> darts;
   double total = 0;
   bool measured = false;
   for (int level = 0; level <= options.levels && current->size() > 0; ++level) {
@@ -80,11 +81,16 @@ SampleResult throw_darts(const SampleDomain& domain, const std::vector<Vec3>& se
       measured = true;
     }
     if (!(total > 0)) break;
-    for (int d = 0; d < options.darts; ++d) {
+    // The level's darts first, then their scores: the searches are then
+    // independent of each other and overlap (one search is a chain of
+    // dependent loads), and the stream is drawn in the same order.
+    darts.resize(static_cast<std::size_t>(options.darts));
+    for (Vec3& dart : darts) {
       const double r = rng.uniform() * total;
       const std::size_t i = std::min(pieces_at_or_below(cumulative, r), pool.size() - 1);
-      consider(point_in_piece(pool, i, rng));
+      dart = point_in_piece(pool, i, rng);
     }
+    for (const Vec3& dart : darts) consider(dart);
     if (successes >= options.successes || level == options.levels) break;
     // Without an exclusion test, splitting would not change where darts land.
     if (!prune && pool.arity == 3) continue;
