@@ -61,7 +61,6 @@ FanConstraints::FanConstraints(const CornerMesh& mesh, const VoidRegion& region,
   center_ = (1.0 / static_cast<double>(region.ring.size())) * sum;
   for (int32_t v : region.ring) radius_ = std::max(radius_, norm(position(mesh, v) - center_));
   mean_normal_ = normalized(mean_normal_);
-  sign_test_ = bounds_.cos_max > 0;
 
   // What the removed triangles were like matters only to the relaxed modes.
   if (mode_ == AcceptMode::Strict) return;
@@ -92,7 +91,7 @@ bool FanConstraints::obtuse_by_sign(Vec3 p, int32_t allowed) const {
 double FanConstraints::score(Vec3 p) const {
   if (mode_ != AcceptMode::Strict) return score_relaxed(p);
   // Most darts miss, and most misses have an obtuse angle: decided cheaply first.
-  if (sign_test_ && obtuse_by_sign(p, 0)) return kReject;
+  if (bounds_.cos_max > 0 && obtuse_by_sign(p, 0)) return kReject;
   const double cmax = bounds_.cos_max, cmin = bounds_.cos_min;
   double worst_cos = -1.0;  // the largest cosine = the smallest angle
   for (int32_t i = 0; i < m_; ++i) {
@@ -120,7 +119,7 @@ double FanConstraints::score(Vec3 p) const {
 }
 
 double FanConstraints::score_relaxed(Vec3 p) const {
-  if (sign_test_ && obtuse_by_sign(p, allowed_obtuse())) return kReject;
+  if (bounds_.cos_max > 0 && obtuse_by_sign(p, allowed_obtuse())) return kReject;
   const double cmin = bounds_.cos_min;
   int32_t obtuse = 0;
   double worst_cos = -1.0, largest_angle_cos = 1.0;

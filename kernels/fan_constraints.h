@@ -85,7 +85,8 @@ class FanConstraints {
  private:
   double score_relaxed(Vec3 p) const;
   // True when more than `allowed` new triangles have an angle above 90
-  // degrees at p (decided by signs only). See score().
+  // degrees at p (decided by signs only; a verdict of the full test too
+  // when the bound's cosine is positive). See score().
   bool obtuse_by_sign(Vec3 p, int32_t allowed) const;
 
   AngleBounds bounds_;
@@ -103,7 +104,6 @@ class FanConstraints {
   Vec3 center_, mean_normal_;
   double radius_ = 0;
   int32_t old_obtuse_ = 0;
-  bool sign_test_ = false;  // the bound's cosine is positive (max angle below 90)
   double old_max_angle_ = 0;
 };
 

@@ -28,6 +28,15 @@ FlatMesh regular_fan(int n, double radius = 1.0) {
   return m;
 }
 
+// The void of vertex 0 (the centre of regular_fan): its star.
+VoidRegion star_of_centre(const CornerMesh& mesh) {
+  VoidRegion region;
+  std::vector<int32_t> star;
+  vertex_star(mesh, 0, star);
+  REQUIRE(build_closed_void(mesh, star, region));
+  return region;
+}
+
 AngleBounds bounds(double max_angle, double min_angle) {
   AngleBounds b;
   b.max_angle = max_angle;
@@ -63,10 +72,7 @@ TEST_CASE("predicates: bad triangle test is exact at the bound", "[predicates]")
 
 TEST_CASE("predicates: fan constraints accept the centre of a regular hexagon", "[predicates]") {
   CornerMesh mesh = CornerMesh::from_flat(regular_fan(6));
-  VoidRegion region;
-  std::vector<int32_t> star;
-  vertex_star(mesh, 0, star);
-  REQUIRE(build_closed_void(mesh, star, region));
+  const VoidRegion region = star_of_centre(mesh);
   REQUIRE(region.ring.size() == 6);
   REQUIRE(region.interior == std::vector<int32_t>{0});
   FanConstraints fan(mesh, region, bounds(90, 30), AcceptMode::Strict);
@@ -85,10 +91,7 @@ TEST_CASE("predicates: fan constraints accept the centre of a regular hexagon", 
 
 TEST_CASE("predicates: a square fan's centre is exactly right-angled and rejected", "[predicates]") {
   CornerMesh mesh = CornerMesh::from_flat(regular_fan(4));
-  VoidRegion region;
-  std::vector<int32_t> star;
-  vertex_star(mesh, 0, star);
-  REQUIRE(build_closed_void(mesh, star, region));
+  const VoidRegion region = star_of_centre(mesh);
   FanConstraints fan(mesh, region, bounds(90, 0), AcceptMode::Strict);
   // Apex angles of 90 degrees break the internal margin that keeps written files safe.
   CHECK_FALSE(std::isfinite(fan.score({0, 0, 0})));
@@ -99,10 +102,7 @@ TEST_CASE("predicates: a square fan's centre is exactly right-angled and rejecte
 TEST_CASE("predicates: folded points are rejected", "[predicates]") {
   FlatMesh flat = regular_fan(6);
   CornerMesh mesh = CornerMesh::from_flat(flat);
-  VoidRegion region;
-  std::vector<int32_t> star;
-  vertex_star(mesh, 0, star);
-  REQUIRE(build_closed_void(mesh, star, region));
+  const VoidRegion region = star_of_centre(mesh);
   FanConstraints fan(mesh, region, bounds(90, 0), AcceptMode::Strict);
   // High above the plane every new triangle turns ~80 degrees from the old ones.
   CHECK_FALSE(std::isfinite(fan.score({0, 0, 3})));
@@ -111,10 +111,7 @@ TEST_CASE("predicates: folded points are rejected", "[predicates]") {
 
 TEST_CASE("predicates: excluded sub-triangles are exactly those inside one convex region", "[predicates]") {
   CornerMesh mesh = CornerMesh::from_flat(regular_fan(6));
-  VoidRegion region;
-  std::vector<int32_t> star;
-  vertex_star(mesh, 0, star);
-  REQUIRE(build_closed_void(mesh, star, region));
+  const VoidRegion region = star_of_centre(mesh);
   FanConstraints fan(mesh, region, bounds(90, 0), AcceptMode::Strict);
   REQUIRE(fan.can_prune());
   // A tiny triangle at the midpoint of ring edge 1-2 lies inside its diametral ball.
@@ -131,10 +128,7 @@ TEST_CASE("predicates: excluded sub-triangles are exactly those inside one conve
 
 TEST_CASE("predicates: slabs meet under a regular star, not beyond its ring", "[predicates]") {
   CornerMesh mesh = CornerMesh::from_flat(regular_fan(6));
-  VoidRegion region;
-  std::vector<int32_t> star;
-  vertex_star(mesh, 0, star);
-  REQUIRE(build_closed_void(mesh, star, region));
+  const VoidRegion region = star_of_centre(mesh);
   FanConstraints fan(mesh, region, bounds(90, 0), AcceptMode::Strict);
   REQUIRE(fan.can_test_slabs());
   SampleDomain under;
@@ -158,10 +152,7 @@ TEST_CASE("predicates: the slab verdict and pruning apply exactly when no new tr
   flat.x[0] = 0.40;
   flat.y[0] = 0.23;
   CornerMesh mesh = CornerMesh::from_flat(flat);
-  VoidRegion region;
-  std::vector<int32_t> star;
-  vertex_star(mesh, 0, star);
-  REQUIRE(build_closed_void(mesh, star, region));
+  const VoidRegion region = star_of_centre(mesh);
   FanConstraints strict(mesh, region, bounds(90, 0), AcceptMode::Strict);
   FanConstraints keep(mesh, region, bounds(90, 0), AcceptMode::NonWorsening);
   FanConstraints improve(mesh, region, bounds(90, 0), AcceptMode::Improving);

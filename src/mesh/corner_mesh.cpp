@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "mesh/edge_buckets.h"
+
 namespace ninety {
 
 CornerMesh CornerMesh::from_flat(const FlatMesh& mesh) {
@@ -16,33 +18,14 @@ CornerMesh CornerMesh::from_flat(const FlatMesh& mesh) {
   m.O.assign(m.V.size(), -1);
   m.vertex_corner.assign(m.x.size(), -1);
 
-  // Match each corner's facing edge (from, to) with a corner facing (to, from).
-  // Bucket the corners by their edge's smaller vertex (a counting sort, in
-  // corner order), then pair equal edges inside each small bucket: linear
-  // time, and the same pairs a global sort by (edge, corner) would give.
-  const std::size_t n_vertices = m.x.size();
-  auto low = [&](int32_t c) { return std::min(m.V[next(c)], m.V[prev(c)]); };
+  // Match each corner's facing edge (from, to) with a corner facing (to, from):
+  // uses of one edge are neighbours in its bucket (mesh/edge_buckets.h).
+  const EdgeBuckets buckets = bucket_edges(m.V, m.x.size());
   auto high = [&](int32_t c) { return std::max(m.V[next(c)], m.V[prev(c)]); };
-  std::vector<int32_t> start(n_vertices + 1, 0), bucket(m.V.size());
-  for (int32_t c = 0; c < corners; ++c) ++start[static_cast<std::size_t>(low(c)) + 1];
-  for (std::size_t v = 0; v < n_vertices; ++v) start[v + 1] += start[v];
-  {
-    std::vector<int32_t> fill(start.begin(), start.end() - 1);
-    for (int32_t c = 0; c < corners; ++c) bucket[fill[low(c)]++] = c;
-  }
-  for (std::size_t v = 0; v < n_vertices; ++v) {
-    int32_t* first = bucket.data() + start[v];
-    int32_t* last = bucket.data() + start[v + 1];
-    // By the other end, then by corner (the bucket is already in corner
-    // order). Buckets hold a vertex's edges: insertion sort unless huge.
-    auto by_high = [&](int32_t l, int32_t r) { return high(l) < high(r); };
-    if (last - first > 32) {
-      std::stable_sort(first, last, by_high);
-    } else {
-      for (int32_t* it = first + 1; it < last; ++it)
-        for (int32_t* j = it; j > first && by_high(*j, *(j - 1)); --j) std::swap(*j, *(j - 1));
-    }
-    for (int32_t* it = first; it + 1 < last; ++it) {
+  for (std::size_t v = 0; v + 1 < buckets.first.size(); ++v) {
+    const int32_t* first = buckets.corners.data() + buckets.first[v];
+    const int32_t* last = buckets.corners.data() + buckets.first[v + 1];
+    for (const int32_t* it = first; it + 1 < last; ++it) {
       if (high(*it) == high(*(it + 1))) {
         m.O[*it] = *(it + 1);
         m.O[*(it + 1)] = *it;

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "mesh/edge_buckets.h"
+
 namespace ninety {
 
 struct SurfaceIndex::Embree {
@@ -137,36 +139,21 @@ SurfaceIndex::SurfaceIndex(const FlatMesh& input) : embree_(new Embree) {
   rtcCommitScene(embree_->triangles);
   throw_on_error(dev, "building the triangle BVH");
 
-  // Boundary edges: undirected edges used once. The edges are bucketed by
-  // their smaller end (a counting sort), and each small bucket sorted by the
-  // other end (the low bit remembers the direction); runs of length one are
-  // the boundary, in the order one global sort of the edges would give, at a
-  // third of its cost on a million triangles.
-  std::vector<uint32_t> first_of(nv + 1, 0);
-  auto low = [&](std::size_t c) { return std::min(input.faces[c], input.faces[3 * (c / 3) + (c + 1) % 3]); };
-  for (std::size_t c = 0; c < 3 * nf; ++c) ++first_of[static_cast<std::size_t>(low(c)) + 1];
-  for (std::size_t v = 0; v < nv; ++v) first_of[v + 1] += first_of[v];
-  std::vector<uint64_t> bucket(3 * nf);
-  {
-    std::vector<uint32_t> fill(first_of.begin(), first_of.end() - 1);
-    for (std::size_t c = 0; c < 3 * nf; ++c) {
-      const uint64_t a = static_cast<uint32_t>(input.faces[c]);
-      const uint64_t b = static_cast<uint32_t>(input.faces[3 * (c / 3) + (c + 1) % 3]);
-      bucket[fill[static_cast<std::size_t>(std::min(a, b))]++] = (std::max(a, b) << 1) | (a > b ? 1u : 0u);
-    }
-  }
+  // Boundary edges: edges used once, in the order of their (smaller, larger)
+  // ends, oriented as in their face.
+  const EdgeBuckets buckets = bucket_edges(input.faces, nv);
+  auto high = [&](int32_t c) {
+    return std::max(EdgeBuckets::from(input.faces, c), EdgeBuckets::to(input.faces, c));
+  };
   for (std::size_t v = 0; v < nv; ++v) {
-    uint64_t* begin = bucket.data() + first_of[v];
-    uint64_t* end = bucket.data() + first_of[v + 1];
-    std::sort(begin, end);
-    for (uint64_t* i = begin; i < end;) {
-      uint64_t* j = i + 1;
-      while (j < end && (*j >> 1) == (*i >> 1)) ++j;
+    const int32_t* first = buckets.corners.data() + buckets.first[v];
+    const int32_t* last = buckets.corners.data() + buckets.first[v + 1];
+    for (const int32_t* i = first; i < last;) {
+      const int32_t* j = i + 1;
+      while (j < last && high(*j) == high(*i)) ++j;
       if (j == i + 1) {
-        const auto other = static_cast<int32_t>(*i >> 1);
-        const bool reversed = *i & 1u;
-        boundary_segments_.push_back(reversed ? other : static_cast<int32_t>(v));
-        boundary_segments_.push_back(reversed ? static_cast<int32_t>(v) : other);
+        boundary_segments_.push_back(EdgeBuckets::from(input.faces, *i));
+        boundary_segments_.push_back(EdgeBuckets::to(input.faces, *i));
       }
       i = j;
     }
