@@ -8,6 +8,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "engine/spatial_order.h"
 #include "kernels/random_stream.h"
 #include "mesh/slot_allocator.h"
 
@@ -312,6 +313,7 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
   std::vector<int32_t> by_rings;  // chunk indices, by patch radius
   std::vector<uint8_t> radius;    // per candidate of the chunk
   std::vector<int32_t> group, group_index;  // one radius group: faces, chunk indices
+  std::vector<int32_t> member_faces, visit;  // one class: faces, attempt order
   struct Outcome {
     uint8_t ok = 0, edited = 0, changed = 0;
     int64_t darts = 0;
@@ -426,8 +428,13 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
           if (boundary_.segment_of_vertex.size() < static_cast<std::size_t>(mesh_.vertex_slots()))
             boundary_.segment_of_vertex.resize(static_cast<std::size_t>(mesh_.vertex_slots()), -1);
           outcomes.assign(members.size(), Outcome{});
+          // Attempted in space order, settled in patch order (see spatial_order.h).
+          member_faces.resize(members.size());
+          for (std::size_t j = 0; j < members.size(); ++j) member_faces[j] = group[members[j]];
+          spatial_order(mesh_, member_faces, visit);
           tbb::parallel_for(tbb::blocked_range<int32_t>(0, n, 1), [&](const tbb::blocked_range<int32_t>& range) {
-            for (int32_t j = range.begin(); j < range.end(); ++j) {
+            for (int32_t k = range.begin(); k < range.end(); ++k) {
+              const int32_t j = visit[k];
               const int32_t t = group[members[j]];
               const std::size_t in_chunk = static_cast<std::size_t>(group_index[members[j]]);
               const Operator op_t = ops[in_chunk];
