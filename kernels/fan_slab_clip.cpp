@@ -3,14 +3,22 @@
 // Most relocations and voids tried on a scan have no acceptable point at
 // all: their ring is too wide or too skewed for any apex. Darts and pool
 // refinement found that out only after throwing every dart of every level
-// (48 at the lowest effort). The slabs are half-spaces, so whether they meet
-// a triangle is decided exactly by clipping the triangle with them.
+// (48 at the lowest effort). Three of the conditions on the apex are convex
+// per ring edge, so whether all of them meet a triangle of the domain is
+// decided exactly by clipping the triangle:
+//  - the slab (both base angles at most 90 degrees): two half-spaces;
+//  - the fold bound (the new triangle's normal within fold_angle of the
+//    removed one's): a wedge around the edge's line, two half-spaces when
+//    fold_angle is below 90 degrees;
+//  - and the apex angle: a piece left wholly inside one edge's diametral
+//    ball (a convex set) has no acceptable point either.
 //
 // Only the verdict is used, not the clipped pieces: sampling on them lands
 // many more darts in acceptable places (each sample then picks the best of
 // more acceptable darts), but on marching-cubes meshes that shifted the
 // operators' balance (more injections, fewer ejections) and left long tails
 // of survivors: 11-13 rounds became 59-100 on a 100k sphere.
+#include <cmath>
 #include <utility>
 
 #include "kernels/fan_constraints.h"
@@ -19,9 +27,14 @@ namespace ninety {
 
 namespace {
 
-// At most 3 + 2m points after clipping by the 2m planes of m ring edges;
+// At most 3 + 4m points after clipping by the 4m planes of m ring edges;
 // voids this code builds have fewer than 60 ring edges.
-constexpr int kMaxPolygon = 128;
+constexpr int kMaxPolygon = 256;
+
+// The fold wedge is widened by this much (degrees), so rounding in its
+// planes can only keep a point the exact test rejects, never the reverse.
+constexpr double kWedgeSlack = 1e-6;
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
 struct Polygon {
   Vec3 p[kMaxPolygon];
@@ -44,35 +57,65 @@ void clip_polygon(const Polygon& in, Vec3 origin, Vec3 dir, Polygon& out) {
 
 bool FanConstraints::slabs_meet(const SampleDomain& domain) const {
   if (domain.arity != 3) return true;
-  if (2 * m_ + 3 > kMaxPolygon) return true;  // no verdict: let the darts decide
+  if (4 * m_ + 3 > kMaxPolygon) return true;  // no verdict: let the darts decide
   thread_local Polygon buffers[2];  // not on the stack: Vec3 zero-initialises
+  // The fold wedge of edge a -> b: the new normal e x (p - a) is p's offset
+  // from the line turned a right angle about e, so it lies within the fold
+  // bound of the removed normal exactly when that offset lies within it of
+  // centre = inner x e / |e|.
+  thread_local std::vector<Vec3> wedge;  // two plane normals per edge, through a
+  const double fold = bounds_.fold_angle + kWedgeSlack;
+  const bool use_wedges = fold < 90.0;
+  if (use_wedges) {
+    const double s = std::sin(fold * kDegree), c = std::cos(fold * kDegree);
+    wedge.resize(2 * static_cast<std::size_t>(m_));
+    for (int32_t i = 0; i < m_; ++i) {
+      const RingEdge& g = edges_[i];
+      wedge[2 * i] = wedge[2 * i + 1] = Vec3{};  // a zero normal clips nothing
+      if (!(g.len > 0)) continue;
+      const Vec3 along = (1.0 / g.len) * g.e, off_line = cross(g.inner, along);
+      // inner is a unit normal of a triangle on this edge, so nearly 1 here.
+      if (!(norm(off_line) > 0.5)) continue;
+      const Vec3 centre = normalized(off_line), side = cross(along, centre);
+      wedge[2 * i] = s * centre - c * side;
+      wedge[2 * i + 1] = s * centre + c * side;
+    }
+  }
   int32_t last_cut = 0;  // the edge that emptied the last triangle empties most others too
+  auto clip = [](Polygon*& polygon, Polygon*& scratch, Vec3 origin, Vec3 dir) {
+    bool inside = true;
+    for (int k = 0; k < polygon->n && inside; ++k) inside = dot(polygon->p[k] - origin, dir) >= 0;
+    if (inside) return;
+    clip_polygon(*polygon, origin, dir, *scratch);
+    std::swap(polygon, scratch);
+  };
   for (std::size_t t = 0; t < domain.size(); ++t) {
     Polygon* polygon = &buffers[0];
     Polygon* scratch = &buffers[1];
     polygon->n = 3;
     for (int k = 0; k < 3; ++k) polygon->p[k] = domain.points[3 * t + k];
+    // Inside the slab of edge a -> b: past the plane through a, before the one through b.
     for (int32_t step = 0; step < m_ && polygon->n >= 3; ++step) {
       const int32_t i = (last_cut + step) % m_;
       const RingEdge& g = edges_[i];
-      // Inside the slab of edge a -> b: past the plane through a, before the one through b.
-      const Vec3 back = -1.0 * g.e;
-      bool inside_a = true, inside_b = true;
-      for (int k = 0; k < polygon->n; ++k) {
-        inside_a = inside_a && dot(polygon->p[k] - g.a, g.e) >= 0;
-        inside_b = inside_b && dot(polygon->p[k] - g.b, back) >= 0;
-      }
-      if (!inside_a) {
-        clip_polygon(*polygon, g.a, g.e, *scratch);
-        std::swap(polygon, scratch);
-      }
-      if (!inside_b && polygon->n >= 3) {
-        clip_polygon(*polygon, g.b, back, *scratch);
-        std::swap(polygon, scratch);
-      }
+      clip(polygon, scratch, g.a, g.e);
+      if (polygon->n >= 3) clip(polygon, scratch, g.b, -1.0 * g.e);
       if (polygon->n < 3) last_cut = i;
     }
-    if (polygon->n >= 3) return true;
+    for (int32_t i = 0; use_wedges && i < m_ && polygon->n >= 3; ++i) {
+      clip(polygon, scratch, edges_[i].a, wedge[2 * i]);
+      if (polygon->n >= 3) clip(polygon, scratch, edges_[i].a, wedge[2 * i + 1]);
+    }
+    if (polygon->n < 3) continue;
+    // Wholly inside one diametral ball: every apex angle there is above 90.
+    bool in_some_ball = false;
+    for (int32_t i = 0; i < m_ && !in_some_ball; ++i) {
+      const RingEdge& g = edges_[i];
+      bool inside = true;
+      for (int k = 0; k < polygon->n && inside; ++k) inside = dot(g.a - polygon->p[k], g.b - polygon->p[k]) < 0;
+      in_some_ball = inside;
+    }
+    if (!in_some_ball) return true;
   }
   return false;
 }

@@ -143,6 +143,19 @@ TEST_CASE("predicates: slabs meet under a regular star, not beyond its ring", "[
   CHECK(fan.slabs_meet(outside));
   SampleDomain empty;
   CHECK_FALSE(fan.slabs_meet(empty));
+  // Inside every slab but high above the ring: every new triangle folds
+  // ~70 degrees from the removed one, beyond the 40-degree bound.
+  SampleDomain above;
+  above.points = {{-0.1, -0.1, 2}, {0.1, -0.1, 2}, {0, 0.1, 2}};
+  CHECK_FALSE(fan.slabs_meet(above));
+  // A slanted triangle reaching from there down under the star meets them.
+  above.points = {{-0.1, -0.1, 2}, {0.1, -0.1, 2}, {0, 0.1, 0}};
+  CHECK(fan.slabs_meet(above));
+  // Inside every slab and fold wedge but wholly inside edge 0-1's diametral ball.
+  const Vec3 m = 0.5 * (Vec3{1, 0, 0} + Vec3{std::cos(M_PI / 3), std::sin(M_PI / 3), 0});
+  SampleDomain in_ball;
+  in_ball.points = {m + Vec3{-0.03, -0.02, 0}, m + Vec3{-0.01, -0.03, 0}, m + Vec3{-0.02, -0.01, 0}};
+  CHECK_FALSE(fan.slabs_meet(in_ball));
 }
 
 TEST_CASE("predicates: the slab verdict and pruning apply exactly when no new triangle may be obtuse", "[predicates]") {
@@ -178,7 +191,7 @@ TEST_CASE("predicates: where the slabs do not meet, no point is acceptable", "[p
   // both verdicts must occur, so the check has something to check.
   RandomStream rng(7, 1);
   int met = 0, not_met = 0;
-  for (int trial = 0; trial < 300; ++trial) {
+  for (int trial = 0; trial < 600; ++trial) {
     const int n = 4 + trial % 5;
     FlatMesh flat;
     flat.add_vertex(0.4 * (rng.uniform() - 0.5), 0.4 * (rng.uniform() - 0.5), 0);
@@ -194,9 +207,10 @@ TEST_CASE("predicates: where the slabs do not meet, no point is acceptable", "[p
     if (!build_closed_void(mesh, star, region)) continue;
     FanConstraints fan(mesh, region, bounds(90, 0), AcceptMode::Strict);
     SampleDomain domain;
-    const Vec3 c{1.5 * (rng.uniform() - 0.5), 1.5 * (rng.uniform() - 0.5), 0};
+    // Some domains lie well above or below the ring, where the fold wedge decides.
+    const Vec3 c{1.2 * (rng.uniform() - 0.5), 1.2 * (rng.uniform() - 0.5), 0.6 * (rng.uniform() - 0.5)};
     for (int k = 0; k < 3; ++k)
-      domain.points.push_back(c + Vec3{0.6 * (rng.uniform() - 0.5), 0.6 * (rng.uniform() - 0.5), 0.05 * rng.uniform()});
+      domain.points.push_back(c + Vec3{0.6 * (rng.uniform() - 0.5), 0.6 * (rng.uniform() - 0.5), 0.2 * rng.uniform()});
     if (fan.slabs_meet(domain)) {
       ++met;
       continue;
