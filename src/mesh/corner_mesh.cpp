@@ -1,6 +1,9 @@
 // Builds and edits the corner table of CornerMesh (see corner_mesh.h).
 #include "mesh/corner_mesh.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cstdint>
 
@@ -22,17 +25,21 @@ CornerMesh CornerMesh::from_flat(const FlatMesh& mesh) {
   // uses of one edge are neighbours in its bucket (mesh/edge_buckets.h).
   const EdgeBuckets buckets = bucket_edges(m.V, m.x.size());
   auto high = [&](int32_t c) { return std::max(m.V[next(c)], m.V[prev(c)]); };
-  for (std::size_t v = 0; v + 1 < buckets.first.size(); ++v) {
-    const int32_t* first = buckets.corners.data() + buckets.first[v];
-    const int32_t* last = buckets.corners.data() + buckets.first[v + 1];
-    for (const int32_t* it = first; it + 1 < last; ++it) {
-      if (high(*it) == high(*(it + 1))) {
-        m.O[*it] = *(it + 1);
-        m.O[*(it + 1)] = *it;
-        ++it;
+  // Each corner is in one bucket, so buckets pair in parallel.
+  const std::size_t n_buckets = buckets.first.size() - 1;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_buckets, 4096), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t v = range.begin(); v < range.end(); ++v) {
+      const int32_t* first = buckets.corners.data() + buckets.first[v];
+      const int32_t* last = buckets.corners.data() + buckets.first[v + 1];
+      for (const int32_t* it = first; it + 1 < last; ++it) {
+        if (high(*it) == high(*(it + 1))) {
+          m.O[*it] = *(it + 1);
+          m.O[*(it + 1)] = *it;
+          ++it;
+        }
       }
     }
-  }
+  });
   for (int32_t c = 0; c < corners; ++c) m.vertex_corner[m.V[c]] = c;
   m.live_faces_ = corners / 3;
   m.live_vertices_ = 0;

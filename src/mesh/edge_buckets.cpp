@@ -1,6 +1,9 @@
 // bucket_edges (see edge_buckets.h).
 #include "mesh/edge_buckets.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 
 namespace ninety {
@@ -20,17 +23,20 @@ EdgeBuckets bucket_edges(const std::vector<int32_t>& V, std::size_t n_vertices) 
   }
   // By the other end, then by corner (the bucket is already in corner
   // order). Buckets hold a vertex's edges: insertion sort unless huge.
+  // Buckets are disjoint, so they are sorted in parallel (the same result).
   auto by_high = [&](int32_t l, int32_t r) { return high(l) < high(r); };
-  for (std::size_t v = 0; v < n_vertices; ++v) {
-    int32_t* first = b.corners.data() + b.first[v];
-    int32_t* last = b.corners.data() + b.first[v + 1];
-    if (last - first > 32) {
-      std::stable_sort(first, last, by_high);
-    } else {
-      for (int32_t* it = first + 1; it < last; ++it)
-        for (int32_t* j = it; j > first && by_high(*j, *(j - 1)); --j) std::swap(*j, *(j - 1));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_vertices, 4096), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t v = range.begin(); v < range.end(); ++v) {
+      int32_t* first = b.corners.data() + b.first[v];
+      int32_t* last = b.corners.data() + b.first[v + 1];
+      if (last - first > 32) {
+        std::stable_sort(first, last, by_high);
+      } else {
+        for (int32_t* it = first + 1; it < last; ++it)
+          for (int32_t* j = it; j > first && by_high(*j, *(j - 1)); --j) std::swap(*j, *(j - 1));
+      }
     }
-  }
+  });
   return b;
 }
 
