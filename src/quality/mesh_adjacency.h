@@ -40,9 +40,11 @@ struct EdgeUse {
 //     faces connected through edges at u (0 for an isolated vertex; 1 for a
 //     manifold vertex, open or closed; more when the star is pinched).
 // Faces that repeat a vertex contribute no edge from that vertex to itself.
+// walk_vertex_stars_in(..., begin, end, ...) walks only vertices begin..end-1:
+// ranges are independent, so disjoint ones may be walked in parallel.
 template <class OnEdge, class OnVertex>
-void walk_vertex_stars(const FlatMesh& mesh, const VertexCorners& adjacency, OnEdge&& on_edge,
-                       OnVertex&& on_vertex) {
+void walk_vertex_stars_in(const FlatMesh& mesh, const VertexCorners& adjacency, std::size_t begin_vertex,
+                          std::size_t end_vertex, OnEdge&& on_edge, OnVertex&& on_vertex) {
   struct Spoke {  // the face `local` at u touches neighbour `w` through one edge
     int32_t w;
     uint32_t face;
@@ -57,8 +59,7 @@ void walk_vertex_stars(const FlatMesh& mesh, const VertexCorners& adjacency, OnE
     return i;
   };
   const int32_t* faces = mesh.faces.data();
-  const std::size_t n = mesh.num_vertices();
-  for (std::size_t ui = 0; ui < n; ++ui) {
+  for (std::size_t ui = begin_vertex; ui < end_vertex; ++ui) {
     const int32_t u = static_cast<int32_t>(ui);
     const uint32_t begin = adjacency.offsets[ui], end = adjacency.offsets[ui + 1];
     spokes.clear();
@@ -104,6 +105,12 @@ void walk_vertex_stars(const FlatMesh& mesh, const VertexCorners& adjacency, OnE
     }
     on_vertex(u, fans);
   }
+}
+
+template <class OnEdge, class OnVertex>
+void walk_vertex_stars(const FlatMesh& mesh, const VertexCorners& adjacency, OnEdge&& on_edge,
+                       OnVertex&& on_vertex) {
+  walk_vertex_stars_in(mesh, adjacency, 0, mesh.num_vertices(), on_edge, on_vertex);
 }
 
 }  // namespace ninety

@@ -1,7 +1,11 @@
 // validate_mesh: cheap per-element checks first, then the topology walk.
 #include "quality/mesh_validation.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numeric>
 
@@ -208,6 +212,21 @@ void validate_mesh(const FlatMesh& mesh, const std::string& source,
   zero_area.throw_if_any();
 
   const VertexCorners adjacency = build_vertex_corners(mesh);
+  // Nearly every mesh read is manifold and oriented: that is confirmed in
+  // parallel, and only a mesh with a problem is walked again in order, to
+  // name its first offenders.
+  std::atomic<bool> has_problem{false};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const tbb::blocked_range<std::size_t>& range) {
+    bool found = false;
+    walk_vertex_stars_in(
+        mesh, adjacency, range.begin(), range.end(),
+        [&](int32_t, int32_t, const EdgeUse* uses, std::size_t count) {
+          found = found || count > 2 || (count == 2 && uses[0].forward == uses[1].forward);
+        },
+        [&](int32_t, std::size_t fans) { found = found || fans > 1; });
+    if (found) has_problem = true;
+  });
+  if (!has_problem) return;
   Tally non_manifold_edges("non-manifold edges", kFacesAndVertices);
   Tally inconsistent_edges("inconsistently oriented edges", kFacesAndVertices);
   Tally non_manifold_vertices("non-manifold vertices", kFacesAndVertices);
