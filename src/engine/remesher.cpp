@@ -7,6 +7,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include "engine/spatial_order.h"
 #include "kernels/random_stream.h"
@@ -123,8 +124,7 @@ std::vector<int32_t> bad_face_slots(const CornerMesh& mesh, double max_angle) {
 }
 
 Remesher::Remesher(const FlatMesh& input, const RemeshOptions& options)
-    : options_(options), surface_(new SurfaceIndex(input)), mesh_(CornerMesh::from_flat(input)) {
-  start_ = std::chrono::steady_clock::now();
+    : options_(options) {
   // More threads than cores is allowed (oversubscribed), e.g. to show that
   // the result does not depend on the thread count.
   if (options_.threads > tbb::info::default_concurrency())
@@ -132,6 +132,13 @@ Remesher::Remesher(const FlatMesh& input, const RemeshOptions& options)
                                                           static_cast<std::size_t>(options_.threads));
   arena_ = options_.threads > 0 ? std::make_unique<tbb::task_arena>(options_.threads)
                                 : std::make_unique<tbb::task_arena>();
+  // The surface index (mostly Embree's BVH build) and the corner table do
+  // not depend on each other: built side by side, on the run's threads.
+  arena_->execute([&] {
+    tbb::parallel_invoke([&] { surface_ = std::make_unique<SurfaceIndex>(input); },
+                         [&] { mesh_ = CornerMesh::from_flat(input); });
+  });
+  start_ = std::chrono::steady_clock::now();
   boundary_.init(mesh_, *surface_);
   arena_->execute([&] { report_.in = summarize(mesh_, options_.max_angle); });
   bounds_.max_angle = options_.max_angle;
