@@ -9,6 +9,8 @@
 #include <memory>
 #include <string>
 
+#include <tbb/global_control.h>
+
 #include "arguments.h"
 #include "commands.h"
 #include "engine/pass_checker.h"
@@ -80,6 +82,11 @@ int remesh_command(int argc, char** argv) {
   if (!report_path.empty()) check_output_differs_from_input(in, report_path);
   check_output_target(out, true);
   if (!report_path.empty()) check_output_target(report_path, false);
+  // --threads holds for reading and validating too, not only for the engine.
+  std::unique_ptr<tbb::global_control> thread_limit;
+  if (opt.threads > 0)
+    thread_limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                         static_cast<std::size_t>(opt.threads));
   std::vector<int32_t> face_lines;
   FlatMesh input = read_mesh(in, &face_lines);
   validate_mesh(input, in, &face_lines);
