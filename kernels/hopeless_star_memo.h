@@ -5,11 +5,12 @@
 // A pass tries each vertex of every bad triangle, and neighbouring bad
 // triangles share vertices: on a 1M-triangle scan's first round, 165,000
 // stars were proven hopeless, only 33,000 of them different. The verdict
-// depends only on the star's positions (v and its ring, in order) and the
+// depends only on the star's positions (v and its ring, in order), the
+// fold bound it was proven for (escalated attempts allow more fold) and the
 // input surface, which never changes, so an entry stays true for the whole
 // run. Stars are told apart by a 128-bit fingerprint of those positions'
-// bits; a hit gives the verdict a recomputation would, so the result does
-// not depend on which thread saw a star first.
+// and that bound's bits; a hit gives the verdict a recomputation would, so
+// the result does not depend on which thread saw a star first.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -20,9 +21,10 @@ namespace ninety {
 
 class HopelessStarMemo {
  public:
-  // `star` is v followed by its ring, in ring order.
-  static bool known(int32_t v, const std::vector<Vec3>& star);
-  static void remember(int32_t v, const std::vector<Vec3>& star);
+  // `star` is v followed by its ring, in ring order; fold_angle the bound
+  // the verdict was (is) proven for.
+  static bool known(int32_t v, const std::vector<Vec3>& star, double fold_angle);
+  static void remember(int32_t v, const std::vector<Vec3>& star, double fold_angle);
 };
 
 }  // namespace ninety

@@ -164,6 +164,38 @@ TEST_CASE("operators: relocation moves a displaced vertex back to good triangles
   CHECK(b.mesh.live_vertices() == static_cast<int32_t>(f.num_vertices()));
 }
 
+TEST_CASE("operators: a relocation hopeless under one fold bound is tried again under a wider one", "[operators]") {
+  // A hexagon star whose centre stands 50 degrees above its ring, over a
+  // flat input: every point of the input folds each new triangle 50
+  // degrees from the removed one. Hopeless under the 40-degree bound (and
+  // remembered so by this thread); a 65-degree bound, as escalated attempts
+  // use, must get its own verdict, or the result would depend on which
+  // thread tried the star first.
+  auto hexagon = [](double centre_height) {
+    FlatMesh m;
+    m.add_vertex(0, 0, centre_height);
+    for (int i = 0; i < 6; ++i) m.add_vertex(std::cos(M_PI * i / 3), std::sin(M_PI * i / 3), 0);
+    for (int i = 0; i < 6; ++i) m.add_face(0, 1 + i, 1 + (i + 1) % 6);
+    return m;
+  };
+  const double apothem = std::cos(M_PI / 6);
+  Bench b(hexagon(apothem * std::tan(50 * M_PI / 180)), hexagon(0), 0.0);
+  test::Snapshot before(b.mesh);
+  {
+    auto ctx = b.context();
+    RandomStream rng(1, 0);
+    CHECK_FALSE(relocate_vertex(ctx, 0, AcceptMode::Strict, rng));
+    CHECK(before.same_as(b.mesh));
+  }
+  b.bounds.fold_angle = 65;
+  b.bounds.finalize();
+  auto ctx = b.context();
+  RandomStream rng(1, 0);
+  REQUIRE(relocate_vertex(ctx, 0, AcceptMode::Strict, rng));
+  CHECK(b.mesh.z[0] == 0.0);  // on the flat input
+  CHECK(bad_count(b.mesh, b.bounds.cos_max) == 0);
+}
+
 TEST_CASE("operators: relocation of a right-angled 4-valent vertex fails and changes nothing", "[operators]") {
   Bench b(four_valent_centre());
   test::Snapshot before(b.mesh);
