@@ -18,6 +18,7 @@
 // more acceptable darts), but on marching-cubes meshes that shifted the
 // operators' balance (more injections, fewer ejections) and left long tails
 // of survivors: 11-13 rounds became 59-100 on a 100k sphere.
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -35,6 +36,10 @@ constexpr int kMaxPolygon = 256;
 // planes can only keep a point the exact test rejects, never the reverse.
 constexpr double kWedgeSlack = 1e-6;
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
+// Pieces smaller than this, relative to the longest ring edge squared, are
+// no piece: a dart lands in one with odds of 1e-14, and rounding alone
+// decides whether such a sliver survives the clipping.
+constexpr double kNoArea = 1e-14;
 
 struct Polygon {
   Vec3 p[kMaxPolygon];
@@ -64,7 +69,8 @@ bool FanConstraints::slabs_meet(const SampleDomain& domain) const {
   // bound of the removed normal exactly when that offset lies within it of
   // centre = inner x e / |e|.
   thread_local std::vector<Vec3> wedge;  // two plane normals per edge, through a
-  const double fold = bounds_.fold_angle + kWedgeSlack;
+  // From the cosine the exact test uses, so the two cannot disagree.
+  const double fold = std::acos(std::clamp(bounds_.cos_fold, -1.0, 1.0)) / kDegree + kWedgeSlack;
   const bool use_wedges = fold < 90.0;
   if (use_wedges) {
     const double s = std::sin(fold * kDegree), c = std::cos(fold * kDegree);
@@ -81,6 +87,8 @@ bool FanConstraints::slabs_meet(const SampleDomain& domain) const {
       wedge[2 * i + 1] = s * centre + c * side;
     }
   }
+  double ring_size2 = 0;  // the longest ring edge, squared
+  for (int32_t i = 0; i < m_; ++i) ring_size2 = std::max(ring_size2, edges_[i].len2);
   int32_t last_cut = 0;  // the edge that emptied the last triangle empties most others too
   auto clip = [](Polygon*& polygon, Polygon*& scratch, Vec3 origin, Vec3 dir) {
     bool inside = true;
@@ -107,6 +115,13 @@ bool FanConstraints::slabs_meet(const SampleDomain& domain) const {
       if (polygon->n >= 3) clip(polygon, scratch, edges_[i].a, wedge[2 * i + 1]);
     }
     if (polygon->n < 3) continue;
+    // A piece of no area (clipping left a sliver along a ring edge's line,
+    // where every new triangle is degenerate) holds no point a dart could
+    // be expected to hit; keeping it made the verdict hang on the last bits.
+    Vec3 twice_area;
+    for (int k = 1; k + 1 < polygon->n; ++k)
+      twice_area = twice_area + cross(polygon->p[k] - polygon->p[0], polygon->p[k + 1] - polygon->p[0]);
+    if (0.5 * norm(twice_area) <= kNoArea * ring_size2) continue;
     // Wholly inside one diametral ball: every apex angle there is above 90.
     bool in_some_ball = false;
     for (int32_t i = 0; i < m_ && !in_some_ball; ++i) {

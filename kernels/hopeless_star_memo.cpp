@@ -15,7 +15,7 @@ struct Fingerprint {
   bool operator==(const Fingerprint& o) const { return a == o.a && b == o.b; }
 };
 
-Fingerprint fingerprint(int32_t v, const std::vector<Vec3>& star, double fold_angle) {
+Fingerprint fingerprint(int32_t v, const std::vector<Vec3>& star, double fold_cos) {
   Fingerprint f{mix64(0x6a09e667f3bcc908ULL ^ static_cast<uint64_t>(star.size())),
                 mix64(0xbb67ae8584caa73bULL + static_cast<uint64_t>(v))};
   auto add = [&](double c) {
@@ -24,7 +24,7 @@ Fingerprint fingerprint(int32_t v, const std::vector<Vec3>& star, double fold_an
     f.a = mix64(f.a ^ bits);
     f.b = mix64(f.b + bits * 0x9e3779b97f4a7c15ULL);
   };
-  add(fold_angle);
+  add(fold_cos);
   for (const Vec3& p : star)
     for (double c : {p.x, p.y, p.z}) add(c);
   return f;
@@ -47,14 +47,14 @@ std::vector<Slot>& table() {
 
 }  // namespace
 
-bool HopelessStarMemo::known(int32_t v, const std::vector<Vec3>& star, double fold_angle) {
-  const Fingerprint f = fingerprint(v, star, fold_angle);
+bool HopelessStarMemo::known(int32_t v, const std::vector<Vec3>& star, double fold_cos) {
+  const Fingerprint f = fingerprint(v, star, fold_cos);
   const Slot& s = table()[f.a & (kSlots - 1)];
   return s.vertex == v && s.key == f;
 }
 
-void HopelessStarMemo::remember(int32_t v, const std::vector<Vec3>& star, double fold_angle) {
-  const Fingerprint f = fingerprint(v, star, fold_angle);
+void HopelessStarMemo::remember(int32_t v, const std::vector<Vec3>& star, double fold_cos) {
+  const Fingerprint f = fingerprint(v, star, fold_cos);
   Slot& s = table()[f.a & (kSlots - 1)];
   s.key = f;
   s.vertex = v;

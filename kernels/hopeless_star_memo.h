@@ -21,10 +21,10 @@ namespace ninety {
 
 class HopelessStarMemo {
  public:
-  // `star` is v followed by its ring, in ring order; fold_angle the bound
-  // the verdict was (is) proven for.
-  static bool known(int32_t v, const std::vector<Vec3>& star, double fold_angle);
-  static void remember(int32_t v, const std::vector<Vec3>& star, double fold_angle);
+  // `star` is v followed by its ring, in ring order; fold_cos the cosine of
+  // the fold bound the verdict was (is) proven for (AngleBounds::cos_fold).
+  static bool known(int32_t v, const std::vector<Vec3>& star, double fold_cos);
+  static void remember(int32_t v, const std::vector<Vec3>& star, double fold_cos);
 };
 
 }  // namespace ninety

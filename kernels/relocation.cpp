@@ -88,11 +88,11 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
   if (fan.can_test_slabs()) {
     star.assign(1, position(mesh, v));
     for (int32_t w : region.ring) star.push_back(position(mesh, w));
-    if (HopelessStarMemo::known(v, star, ctx.bounds.fold_angle)) return false;
+    if (HopelessStarMemo::known(v, star, ctx.bounds.cos_fold)) return false;
   }
   surface_domain(ctx.surface, fan.center(), fan.radius(), fan.mean_normal(), domain);
   if (fan.can_test_slabs() && !fan.slabs_meet(domain)) {
-    HopelessStarMemo::remember(v, star, ctx.bounds.fold_angle);
+    HopelessStarMemo::remember(v, star, ctx.bounds.cos_fold);
     return false;
   }
   PruneFunction prune;

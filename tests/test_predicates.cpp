@@ -156,6 +156,11 @@ TEST_CASE("predicates: slabs meet under a regular star, not beyond its ring", "[
   SampleDomain in_ball;
   in_ball.points = {m + Vec3{-0.03, -0.02, 0}, m + Vec3{-0.01, -0.03, 0}, m + Vec3{-0.02, -0.01, 0}};
   CHECK_FALSE(fan.slabs_meet(in_ball));
+  // A piece of no area holds no point a dart could hit, even where it lies
+  // under the star (clipping can leave such slivers along a ring edge).
+  SampleDomain no_area;
+  no_area.points = {{-0.1, -0.05, 0}, {0, 0, 0}, {0.1, 0.05, 0}};
+  CHECK_FALSE(fan.slabs_meet(no_area));
 }
 
 TEST_CASE("predicates: the slab verdict and pruning apply exactly when no new triangle may be obtuse", "[predicates]") {
