@@ -13,21 +13,17 @@ EdgeBuckets bucket_edges(const std::vector<int32_t>& V, std::size_t n_vertices) 
   const int32_t corners = static_cast<int32_t>(V.size());
   b.first.assign(n_vertices + 1, 0);
   b.corners.resize(V.size());
-  // Each corner's edge ends, read once: the sort below compares keys, not
-  // ends looked up again at random in V.
-  std::vector<uint64_t> keys(V.size());  // (other end << 32) | corner, by bucket
-  std::vector<int32_t> low(V.size());
-  tbb::parallel_for(tbb::blocked_range<int32_t>(0, corners, 1 << 14), [&](const tbb::blocked_range<int32_t>& range) {
-    for (int32_t c = range.begin(); c < range.end(); ++c)
-      low[c] = std::min(EdgeBuckets::from(V, c), EdgeBuckets::to(V, c));
-  });
-  for (int32_t c = 0; c < corners; ++c) ++b.first[static_cast<std::size_t>(low[c]) + 1];
+  auto low = [&](int32_t c) { return std::min(EdgeBuckets::from(V, c), EdgeBuckets::to(V, c)); };
+  for (int32_t c = 0; c < corners; ++c) ++b.first[static_cast<std::size_t>(low(c)) + 1];
   for (std::size_t v = 0; v < n_vertices; ++v) b.first[v + 1] += b.first[v];
+  // Each corner's other end, read once: the sort below compares keys, not
+  // ends looked up again at random in V. (8 bytes a corner while bucketing.)
+  std::vector<uint64_t> keys(V.size());  // (other end << 32) | corner, by bucket
   {
     std::vector<int32_t> fill(b.first.begin(), b.first.end() - 1);
     for (int32_t c = 0; c < corners; ++c) {
       const uint64_t high = static_cast<uint32_t>(std::max(EdgeBuckets::from(V, c), EdgeBuckets::to(V, c)));
-      keys[static_cast<std::size_t>(fill[low[c]]++)] = high << 32 | static_cast<uint32_t>(c);
+      keys[static_cast<std::size_t>(fill[low(c)]++)] = high << 32 | static_cast<uint32_t>(c);
     }
   }
   // By the other end, then by corner. Buckets hold a vertex's edges
