@@ -69,13 +69,15 @@ class FanConstraints {
   bool can_prune() const {
     return allowed_obtuse() <= 0 && mode_ != AcceptMode::NonWorsening && bounds_.max_angle <= 90.0;
   }
-  // True when some point of the triangles of `domain` lies in the slab of
-  // every ring edge (where both base angles on that edge are at most 90
-  // degrees). When no new triangle may be obtuse every acceptable point
-  // does, so false proves the void hopeless before any dart. See
-  // fan_slab_clip.cpp.
-  bool slabs_meet(const SampleDomain& domain) const;
-  bool can_test_slabs() const { return allowed_obtuse() <= 0 && bounds_.max_angle <= 90.0; }
+  // False when no point of the triangles of `domain` can be the new apex:
+  // clipped by every ring edge's slab (both base angles at most 90 degrees)
+  // and fold wedge (the new triangle within the fold bound of the removed
+  // one), nothing is left but pieces of no area or pieces wholly inside one
+  // edge's diametral ball. When no new triangle may be obtuse every
+  // acceptable point survives these cuts, so false proves the void hopeless
+  // before any dart. See fan_slab_clip.cpp.
+  bool may_hold_apex(const SampleDomain& domain) const;
+  bool can_rule_out() const { return allowed_obtuse() <= 0 && bounds_.max_angle <= 90.0; }
 
   Vec3 center() const { return center_; }  // centroid of the ring
   double radius() const { return radius_; }  // ring's distance from its centroid

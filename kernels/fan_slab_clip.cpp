@@ -1,4 +1,4 @@
-// FanConstraints::slabs_meet (see fan_constraints.h).
+// FanConstraints::may_hold_apex (see fan_constraints.h).
 //
 // Most relocations and voids tried on a scan have no acceptable point at
 // all: their ring is too wide or too skewed for any apex. Darts and pool
@@ -60,7 +60,7 @@ void clip_polygon(const Polygon& in, Vec3 origin, Vec3 dir, Polygon& out) {
 
 }  // namespace
 
-bool FanConstraints::slabs_meet(const SampleDomain& domain) const {
+bool FanConstraints::may_hold_apex(const SampleDomain& domain) const {
   if (domain.arity != 3) return true;
   if (4 * m_ + 3 > kMaxPolygon) return true;  // no verdict: let the darts decide
   thread_local Polygon buffers[2];  // not on the stack: Vec3 zero-initialises

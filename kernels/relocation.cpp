@@ -85,13 +85,13 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
   FanConstraints fan(mesh, region, ctx.bounds, mode);
   // No point under the star keeps every base angle: hopeless, no dart needed.
   thread_local std::vector<Vec3> star;
-  if (fan.can_test_slabs()) {
+  if (fan.can_rule_out()) {
     star.assign(1, position(mesh, v));
     for (int32_t w : region.ring) star.push_back(position(mesh, w));
     if (HopelessStarMemo::known(v, star, ctx.bounds.cos_fold)) return false;
   }
   surface_domain(ctx.surface, fan.center(), fan.radius(), fan.mean_normal(), domain);
-  if (fan.can_test_slabs() && !fan.slabs_meet(domain)) {
+  if (fan.can_rule_out() && !fan.may_hold_apex(domain)) {
     HopelessStarMemo::remember(v, star, ctx.bounds.cos_fold);
     return false;
   }

@@ -21,7 +21,7 @@ bool resample_closed_void(OperatorContext& ctx, const VoidRegion& region, Accept
   thread_local SampleDomain domain;
   surface_domain(ctx.surface, fan.center(), fan.radius(), fan.mean_normal(), domain);
   // No point under the void keeps every base angle: hopeless, no dart needed.
-  if (fan.can_test_slabs() && !fan.slabs_meet(domain)) return false;
+  if (fan.can_rule_out() && !fan.may_hold_apex(domain)) return false;
   PruneFunction prune;
   if (fan.can_prune()) prune = [&](Vec3 a, Vec3 b, Vec3 c) { return fan.excludes_triangle(a, b, c); };
   // The ring lies on the surface, within fan.radius() of its centre.

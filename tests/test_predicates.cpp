@@ -126,44 +126,44 @@ TEST_CASE("predicates: excluded sub-triangles are exactly those inside one conve
     for (double v = 0; u + v <= 1; v += 0.25) CHECK_FALSE(std::isfinite(fan.score(q0 + u * (q1 - q0) + v * (q2 - q0))));
 }
 
-TEST_CASE("predicates: slabs meet under a regular star, not beyond its ring", "[predicates]") {
+TEST_CASE("predicates: the hopeless-void verdict under a regular star: slabs, fold wedges, balls, no area", "[predicates]") {
   CornerMesh mesh = CornerMesh::from_flat(regular_fan(6));
   const VoidRegion region = star_of_centre(mesh);
   FanConstraints fan(mesh, region, bounds(90, 0), AcceptMode::Strict);
-  REQUIRE(fan.can_test_slabs());
+  REQUIRE(fan.can_rule_out());
   SampleDomain under;
   under.points = {{-0.1, -0.1, 0}, {0.1, -0.1, 0}, {0, 0.1, 0}};
-  CHECK(fan.slabs_meet(under));
+  CHECK(fan.may_hold_apex(under));
   // Just outside ring vertex (1, 0, 0): both edges there see an obtuse base angle.
   SampleDomain outside;
   outside.points = {{1.2, -0.01, 0}, {1.3, 0, 0}, {1.2, 0.01, 0}};
-  CHECK_FALSE(fan.slabs_meet(outside));
+  CHECK_FALSE(fan.may_hold_apex(outside));
   // A triangle reaching from outside back under the star meets them again.
   outside.points.insert(outside.points.end(), {{1.2, 0, 0}, {0, 0.05, 0}, {0, -0.05, 0}});
-  CHECK(fan.slabs_meet(outside));
+  CHECK(fan.may_hold_apex(outside));
   SampleDomain empty;
-  CHECK_FALSE(fan.slabs_meet(empty));
+  CHECK_FALSE(fan.may_hold_apex(empty));
   // Inside every slab but high above the ring: every new triangle folds
   // ~70 degrees from the removed one, beyond the 40-degree bound.
   SampleDomain above;
   above.points = {{-0.1, -0.1, 2}, {0.1, -0.1, 2}, {0, 0.1, 2}};
-  CHECK_FALSE(fan.slabs_meet(above));
+  CHECK_FALSE(fan.may_hold_apex(above));
   // A slanted triangle reaching from there down under the star meets them.
   above.points = {{-0.1, -0.1, 2}, {0.1, -0.1, 2}, {0, 0.1, 0}};
-  CHECK(fan.slabs_meet(above));
-  // Inside every slab and fold wedge but wholly inside edge 0-1's diametral ball.
+  CHECK(fan.may_hold_apex(above));
+  // Inside every slab and fold wedge but wholly inside ring edge 1-2's diametral ball.
   const Vec3 m = 0.5 * (Vec3{1, 0, 0} + Vec3{std::cos(M_PI / 3), std::sin(M_PI / 3), 0});
   SampleDomain in_ball;
   in_ball.points = {m + Vec3{-0.03, -0.02, 0}, m + Vec3{-0.01, -0.03, 0}, m + Vec3{-0.02, -0.01, 0}};
-  CHECK_FALSE(fan.slabs_meet(in_ball));
+  CHECK_FALSE(fan.may_hold_apex(in_ball));
   // A piece of no area holds no point a dart could hit, even where it lies
   // under the star (clipping can leave such slivers along a ring edge).
   SampleDomain no_area;
   no_area.points = {{-0.1, -0.05, 0}, {0, 0, 0}, {0.1, 0.05, 0}};
-  CHECK_FALSE(fan.slabs_meet(no_area));
+  CHECK_FALSE(fan.may_hold_apex(no_area));
 }
 
-TEST_CASE("predicates: the slab verdict and pruning apply exactly when no new triangle may be obtuse", "[predicates]") {
+TEST_CASE("predicates: the hopeless-void verdict and pruning apply exactly when no new triangle may be obtuse", "[predicates]") {
   // A hexagon star whose centre sits near one ring edge: the triangle on
   // that edge is obtuse at the centre, the others are not.
   FlatMesh flat = regular_fan(6);
@@ -178,19 +178,19 @@ TEST_CASE("predicates: the slab verdict and pruning apply exactly when no new tr
   CHECK(strict.allowed_obtuse() == 0);
   CHECK(keep.allowed_obtuse() == 1);
   CHECK(improve.allowed_obtuse() == 0);
-  CHECK(strict.can_test_slabs());
-  CHECK_FALSE(keep.can_test_slabs());  // one obtuse triangle may stay
-  CHECK(improve.can_test_slabs());     // must leave none
+  CHECK(strict.can_rule_out());
+  CHECK_FALSE(keep.can_rule_out());  // one obtuse triangle may stay
+  CHECK(improve.can_rule_out());     // must leave none
   CHECK(strict.can_prune());
   CHECK(improve.can_prune());
   CHECK_FALSE(keep.can_prune());
   // Wider bounds than 90 degrees: no slab or ball argument holds.
   FanConstraints wide(mesh, region, bounds(100, 0), AcceptMode::Strict);
-  CHECK_FALSE(wide.can_test_slabs());
+  CHECK_FALSE(wide.can_rule_out());
   CHECK_FALSE(wide.can_prune());
 }
 
-TEST_CASE("predicates: where the slabs do not meet, no point is acceptable", "[predicates][property]") {
+TEST_CASE("predicates: where the verdict rules a domain out, no point of it is acceptable", "[predicates][property]") {
   // Jittered stars, off-centre apexes and random domain triangles around
   // them: a false verdict must never hide an acceptable point (sampled), and
   // both verdicts must occur, so the check has something to check.
@@ -216,7 +216,7 @@ TEST_CASE("predicates: where the slabs do not meet, no point is acceptable", "[p
     const Vec3 c{1.2 * (rng.uniform() - 0.5), 1.2 * (rng.uniform() - 0.5), 0.6 * (rng.uniform() - 0.5)};
     for (int k = 0; k < 3; ++k)
       domain.points.push_back(c + Vec3{0.6 * (rng.uniform() - 0.5), 0.6 * (rng.uniform() - 0.5), 0.2 * rng.uniform()});
-    if (fan.slabs_meet(domain)) {
+    if (fan.may_hold_apex(domain)) {
       ++met;
       continue;
     }

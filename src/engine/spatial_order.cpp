@@ -2,8 +2,8 @@
 #include "engine/spatial_order.h"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
+#include <utility>
 
 namespace ninety {
 
