@@ -7,7 +7,6 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_invoke.h>
 
 #include "engine/spatial_order.h"
 #include "kernels/random_stream.h"
@@ -133,10 +132,15 @@ Remesher::Remesher(const FlatMesh& input, const RemeshOptions& options)
   arena_ = options_.threads > 0 ? std::make_unique<tbb::task_arena>(options_.threads)
                                 : std::make_unique<tbb::task_arena>();
   // The surface index (mostly Embree's BVH build) and the corner table do
-  // not depend on each other: built side by side, on the run's threads.
+  // not depend on each other: built side by side, on the run's threads (a
+  // loop of two, whose guarantees the TSan build states; scripts/tsan/).
   arena_->execute([&] {
-    tbb::parallel_invoke([&] { surface_ = std::make_unique<SurfaceIndex>(input); },
-                         [&] { mesh_ = CornerMesh::from_flat(input); });
+    tbb::parallel_for(0, 2, [&](int part) {
+      if (part == 0)
+        surface_ = std::make_unique<SurfaceIndex>(input);
+      else
+        mesh_ = CornerMesh::from_flat(input);
+    });
   });
   start_ = std::chrono::steady_clock::now();
   boundary_.init(mesh_, *surface_);
