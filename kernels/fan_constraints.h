@@ -69,6 +69,12 @@ class FanConstraints {
   bool can_prune() const {
     return allowed_obtuse() <= 0 && mode_ != AcceptMode::NonWorsening && bounds_.max_angle <= 90.0;
   }
+  // excludes_triangle as the sampler's pool pruner when can_prune(), else
+  // none. It refers to this object, which must outlive the sampling.
+  PruneFunction pruner() const {
+    if (!can_prune()) return nullptr;
+    return [this](Vec3 a, Vec3 b, Vec3 c) { return excludes_triangle(a, b, c); };
+  }
   // False when no point of the triangles of `domain` can be the new apex:
   // clipped by every ring edge's slab (both base angles at most 90 degrees)
   // and fold wedge (the new triangle within the fold bound of the removed

@@ -83,7 +83,7 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
   thread_local std::vector<Vec3> seeds;
   if (!interior_star_void(mesh, v, region)) return false;
   FanConstraints fan(mesh, region, ctx.bounds, mode);
-  // No point under the star keeps every base angle: hopeless, no dart needed.
+  // No point under the star can be the new apex: hopeless, no dart needed.
   thread_local std::vector<Vec3> star;
   if (fan.can_rule_out()) {
     star.assign(1, position(mesh, v));
@@ -95,8 +95,6 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
     HopelessStarMemo::remember(v, star, ctx.bounds.cos_fold);
     return false;
   }
-  PruneFunction prune;
-  if (fan.can_prune()) prune = [&](Vec3 a, Vec3 b, Vec3 c) { return fan.excludes_triangle(a, b, c); };
   seeds.clear();
   // The ring lies on the surface, within fan.radius() of its centre.
   if (!preference) seeds.push_back(ctx.surface.closest_point(fan.center(), fan.radius()).point);
@@ -105,7 +103,7 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
     if (preference && std::isfinite(sc)) sc = preference(p);
     return sc;
   };
-  SampleResult r = throw_darts(domain, seeds, ctx.sampler, rng, score, prune);
+  SampleResult r = throw_darts(domain, seeds, ctx.sampler, rng, score, fan.pruner());
   ctx.darts += r.darts;
   if (!r.found) return false;
   mesh.x[v] = r.point.x;

@@ -20,14 +20,12 @@ bool resample_closed_void(OperatorContext& ctx, const VoidRegion& region, Accept
   // Scratch kept per thread (a resample never runs inside another one).
   thread_local SampleDomain domain;
   surface_domain(ctx.surface, fan.center(), fan.radius(), fan.mean_normal(), domain);
-  // No point under the void keeps every base angle: hopeless, no dart needed.
+  // No point under the void can be the new apex: hopeless, no dart needed.
   if (fan.can_rule_out() && !fan.may_hold_apex(domain)) return false;
-  PruneFunction prune;
-  if (fan.can_prune()) prune = [&](Vec3 a, Vec3 b, Vec3 c) { return fan.excludes_triangle(a, b, c); };
   // The ring lies on the surface, within fan.radius() of its centre.
   std::vector<Vec3> seeds{ctx.surface.closest_point(fan.center(), fan.radius()).point};
   auto score = [&](Vec3 p) { return fan.score(p); };
-  SampleResult r = throw_darts(domain, seeds, ctx.sampler, rng, score, prune);
+  SampleResult r = throw_darts(domain, seeds, ctx.sampler, rng, score, fan.pruner());
   ctx.darts += r.darts;
   if (!r.found) return false;
   const int32_t pv = refill_with(ctx, region, r.point);

@@ -24,17 +24,17 @@ CornerMesh CornerMesh::from_flat(const FlatMesh& mesh) {
   // Match each corner's facing edge (from, to) with a corner facing (to, from):
   // uses of one edge are neighbours in its bucket (mesh/edge_buckets.h).
   const EdgeBuckets buckets = bucket_edges(m.V, m.x.size());
-  auto high = [&](int32_t c) { return std::max(m.V[next(c)], m.V[prev(c)]); };
   // Each corner is in one bucket, so buckets pair in parallel.
   const std::size_t n_buckets = buckets.first.size() - 1;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_buckets, 4096), [&](const tbb::blocked_range<std::size_t>& range) {
     for (std::size_t v = range.begin(); v < range.end(); ++v) {
-      const int32_t* first = buckets.corners.data() + buckets.first[v];
-      const int32_t* last = buckets.corners.data() + buckets.first[v + 1];
-      for (const int32_t* it = first; it + 1 < last; ++it) {
-        if (high(*it) == high(*(it + 1))) {
-          m.O[*it] = *(it + 1);
-          m.O[*(it + 1)] = *it;
+      const uint64_t* first = buckets.edges.data() + buckets.first[v];
+      const uint64_t* last = buckets.edges.data() + buckets.first[v + 1];
+      for (const uint64_t* it = first; it + 1 < last; ++it) {
+        if (EdgeBuckets::other_end(*it) == EdgeBuckets::other_end(*(it + 1))) {
+          const int32_t a = EdgeBuckets::corner(*it), b = EdgeBuckets::corner(*(it + 1));
+          m.O[a] = b;
+          m.O[b] = a;
           ++it;
         }
       }

@@ -15,8 +15,10 @@
 namespace ninety {
 
 struct EdgeBuckets {
-  std::vector<int32_t> first;    // bucket v is corners[first[v] .. first[v + 1])
-  std::vector<int32_t> corners;  // sorted as above
+  std::vector<int32_t> first;   // bucket v is edges[first[v] .. first[v + 1])
+  std::vector<uint64_t> edges;  // (other end << 32) | corner, sorted as above
+  static int32_t corner(uint64_t edge) { return static_cast<int32_t>(edge & 0xffffffffu); }
+  static int32_t other_end(uint64_t edge) { return static_cast<int32_t>(edge >> 32); }
   // The ends of the edge corner c faces, as in its face.
   static int32_t from(const std::vector<int32_t>& V, int32_t c) { return V[c % 3 == 2 ? c - 2 : c + 1]; }
   static int32_t to(const std::vector<int32_t>& V, int32_t c) { return V[c % 3 == 0 ? c + 2 : c - 1]; }

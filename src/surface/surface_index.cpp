@@ -142,18 +142,16 @@ SurfaceIndex::SurfaceIndex(const FlatMesh& input) : embree_(new Embree) {
   // Boundary edges: edges used once, in the order of their (smaller, larger)
   // ends, oriented as in their face.
   const EdgeBuckets buckets = bucket_edges(input.faces, nv);
-  auto high = [&](int32_t c) {
-    return std::max(EdgeBuckets::from(input.faces, c), EdgeBuckets::to(input.faces, c));
-  };
   for (std::size_t v = 0; v < nv; ++v) {
-    const int32_t* first = buckets.corners.data() + buckets.first[v];
-    const int32_t* last = buckets.corners.data() + buckets.first[v + 1];
-    for (const int32_t* i = first; i < last;) {
-      const int32_t* j = i + 1;
-      while (j < last && high(*j) == high(*i)) ++j;
+    const uint64_t* first = buckets.edges.data() + buckets.first[v];
+    const uint64_t* last = buckets.edges.data() + buckets.first[v + 1];
+    for (const uint64_t* i = first; i < last;) {
+      const uint64_t* j = i + 1;
+      while (j < last && EdgeBuckets::other_end(*j) == EdgeBuckets::other_end(*i)) ++j;
       if (j == i + 1) {
-        boundary_segments_.push_back(EdgeBuckets::from(input.faces, *i));
-        boundary_segments_.push_back(EdgeBuckets::to(input.faces, *i));
+        const int32_t c = EdgeBuckets::corner(*i);
+        boundary_segments_.push_back(EdgeBuckets::from(input.faces, c));
+        boundary_segments_.push_back(EdgeBuckets::to(input.faces, c));
       }
       i = j;
     }
