@@ -24,6 +24,24 @@ namespace tsan_detail {
 inline void release(const void* address) { __tsan_release(const_cast<void*>(address)); }
 inline void acquire(const void* address) { __tsan_acquire(const_cast<void*>(address)); }
 
+// TBB keeps a loop's root (wait_node) and context in the frames of the thread
+// that called it, and the thread that finishes the last part still touches
+// them (fold_tree) after its body, past the `join` release below. After the
+// call those frames are dead, and the caller's next locals at that depth
+// looked to TSan like a race with that thread (seen in CI: a corner position
+// written on the main thread against TBB's earlier read there; the
+// suppressions catch it only while TSan can still restore that thread's
+// stack). The last thing that thread does there is count the root's wait
+// down, an atomic TSan sees as a release at its address; so the caller
+// acquires every word of the frames its call left (kLoopFrames deep, far
+// more than TBB's few hundred bytes), which orders all of that bookkeeping
+// before whatever the caller does next.
+constexpr unsigned kLoopFrames = 4096;
+__attribute__((noinline)) inline void acquire_dead_frames() {
+  const char* below = static_cast<const char*>(__builtin_frame_address(0));
+  for (const char* word = below - kLoopFrames; word < below; word += sizeof(void*)) acquire(word);
+}
+
 // A call's body as TBB copies it into its tasks: each copy is released at its
 // own address once made (the first right before the call) and acquired there
 // before it is read, to be copied again or run; every run then releases `join`.
@@ -49,13 +67,20 @@ struct PublishedBody {
 template <typename Index, typename Function>
 void index_for(Index first, Index last, const Function& f);
 
+// Not inlined, so TBB's frames for the call lie below the caller's.
+template <typename Index, typename Body>
+__attribute__((noinline)) void run_loop(const blocked_range<Index>& range, const PublishedBody<Body>& body) {
+  detail::d1::parallel_for(range, body);
+}
+
 }  // namespace tsan_detail
 
 template <typename Index, typename Body>
 void parallel_for(const blocked_range<Index>& range, const Body& body) {
   const char join = 0;
-  detail::d1::parallel_for(range, tsan_detail::PublishedBody<Body>(body, join));
+  tsan_detail::run_loop(range, tsan_detail::PublishedBody<Body>(body, join));
   tsan_detail::acquire(&join);
+  tsan_detail::acquire_dead_frames();
 }
 
 // The index form, parallel_for(first, last, f), through the one above: an
