@@ -54,6 +54,11 @@ tsan_selftest() {
   c++ -std=c++17 -Og -g1 -fsanitize=thread -I"$PWD/scripts/tsan" "$PWD/scripts/tsan/selftest.cpp" -o "$exe" -ltbb
   TSAN_OPTIONS="$options" "$exe" clean || { echo "TSan self-test: a report without a race"; return 1; }
   if TSAN_OPTIONS="$options" "$exe" race 2> /dev/null; then echo "TSan self-test: the race went unreported"; return 1; fi
+  # Without suppressions (TBB's own bookkeeping is reported then), nothing
+  # may race with the caller's locals where a finished loop's frames were.
+  if TSAN_OPTIONS="exitcode=0" "$exe" stack 2>&1 | grep -q "#0 write_where_the_loop_was"; then
+    echo "TSan self-test: the frames a loop left race with its caller"; return 1
+  fi
   echo "TSan self-test: the race is reported, the rest is not"
 }
 
