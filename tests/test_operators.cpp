@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 
+#include "generate/implicit_shapes.h"
 #include "io/read_mesh.h"
 #include "kernels/operator.h"
 #include "mesh/corner_mesh_integrity.h"
@@ -344,6 +345,42 @@ TEST_CASE("operators: attractor ejection and repeller injection leave a failed a
       CHECK(check_corner_mesh(b.mesh).empty());
     }
   }
+}
+
+TEST_CASE("operators: an attractor or repeller attempt keeps pulls that leave fewer bad triangles around the ring",
+          "[operators]") {
+  // A marching-cubes sphere: half its triangles obtuse, in clusters. The
+  // pulls of an attractor or repeller attempt are non-worsening moves; when
+  // they leave fewer bad triangles around the ring, they are kept even if
+  // the triangle tried stays bad; a failure still changes nothing.
+  Bench b(generate::isosurface(generate::Shape::Sphere, 14, 3));
+  auto ctx = b.context();
+  int kept_with_t_bad = 0, successes = 0;
+  for (Operator op : {Operator::AttractorEjection, Operator::RepellerInjection}) {
+    for (int32_t t = 0; t < b.mesh.face_slots(); ++t) {
+      if (!b.mesh.face_alive(t) || !is_bad_triangle(position(b.mesh, b.mesh.V[3 * t]), position(b.mesh, b.mesh.V[3 * t + 1]),
+                                                     position(b.mesh, b.mesh.V[3 * t + 2]), b.bounds.cos_max))
+        continue;
+      const int64_t bad_before = bad_count(b.mesh, b.bounds.cos_max);
+      test::Snapshot before(b.mesh);
+      RandomStream rng(7, static_cast<uint64_t>(t));
+      if (apply_operator(op, ctx, t, rng)) {
+        ++successes;
+        const int64_t bad_after = bad_count(b.mesh, b.bounds.cos_max);
+        CHECK(bad_after <= bad_before);  // a pull may fix t and turn a neighbour bad
+        if (b.mesh.face_alive(t) && is_bad_triangle(position(b.mesh, b.mesh.V[3 * t]), position(b.mesh, b.mesh.V[3 * t + 1]),
+                                                    position(b.mesh, b.mesh.V[3 * t + 2]), b.bounds.cos_max)) {
+          ++kept_with_t_bad;
+          CHECK(bad_after < bad_before);  // kept only for fewer bad triangles
+        }
+      } else {
+        CHECK(before.same_as(b.mesh));
+      }
+      CHECK(check_corner_mesh(b.mesh).empty());
+    }
+  }
+  CHECK(successes > 0);
+  CHECK(kept_with_t_bad > 0);  // the kept pulls are exercised
 }
 
 TEST_CASE("operators: flip-then-relocate gives a 4-valent vertex a fifth neighbour", "[operators]") {
