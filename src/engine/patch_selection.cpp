@@ -16,6 +16,7 @@ struct RingWalker {
   std::vector<uint32_t> stamp;
   uint32_t generation = 0;
   std::vector<int32_t> corners;
+  std::vector<int32_t> patch;  // PatchColoring::build's output buffer
 
   void walk(const CornerMesh& mesh, int32_t t, int rings, std::vector<int32_t>& out) {
     if (stamp.size() < static_cast<std::size_t>(mesh.vertex_slots())) stamp.resize(mesh.vertex_slots(), 0);
@@ -62,20 +63,32 @@ void patch_vertices(const CornerMesh& mesh, int32_t t, int rings, std::vector<in
 
 void PatchColoring::build(const CornerMesh& mesh, const std::vector<int32_t>& faces, int rings) {
   const std::size_t n = faces.size();
-  // Walk every patch in parallel, then lay them out in candidate order.
-  std::vector<std::vector<int32_t>> patches(n);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& range) {
-    RingWalker& walker = walkers().local();
-    for (std::size_t i = range.begin(); i < range.end(); ++i) walker.walk(mesh, faces[i], rings, patches[i]);
-  });
+  // Walk every patch in parallel, a block of candidates into one buffer (a
+  // vector per candidate cost a pass 118,000 allocations), then lay the
+  // buffers out in candidate order.
+  constexpr std::size_t kBlock = 256;
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  std::vector<std::vector<int32_t>> block_vertices(blocks);
   offset_.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) offset_[i + 1] = offset_[i] + patches[i].size();
-  vertices_.resize(offset_[n]);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& range) {
-    for (std::size_t i = range.begin(); i < range.end(); ++i)
-      std::copy(patches[i].begin(), patches[i].end(), vertices_.begin() + static_cast<std::ptrdiff_t>(offset_[i]));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const tbb::blocked_range<std::size_t>& range) {
+    RingWalker& walker = walkers().local();
+    for (std::size_t b = range.begin(); b < range.end(); ++b) {
+      std::vector<int32_t>& buffer = block_vertices[b];
+      for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
+        walker.walk(mesh, faces[i], rings, walker.patch);
+        offset_[i + 1] = walker.patch.size();  // a size for now; summed below
+        buffer.insert(buffer.end(), walker.patch.begin(), walker.patch.end());
+      }
+    }
   });
-  patches.clear();
+  for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
+  vertices_.resize(offset_[n]);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t b = range.begin(); b < range.end(); ++b)
+      std::copy(block_vertices[b].begin(), block_vertices[b].end(),
+                vertices_.begin() + static_cast<std::ptrdiff_t>(offset_[b * kBlock]));
+  });
+  block_vertices.clear();
 
   // Greedy: the smallest color no earlier patch sharing a vertex has.
   if (used_.size() < static_cast<std::size_t>(mesh.vertex_slots())) used_.resize(mesh.vertex_slots(), 0);

@@ -173,34 +173,61 @@ void Remesher::mark_touched(const int32_t* begin, const int32_t* end) {
 
 void Remesher::refresh_bad_faces(std::vector<int32_t>* touched_bad) {
   // Only a triangle with a moved vertex, or a new one, can have changed
-  // status: those are the triangles around the touched vertices.
+  // status: those are the triangles around the touched vertices. They are
+  // gathered and tested in parallel; the candidates are a set, sorted, so
+  // the result is the same with any thread count.
   const double cos_bad = cos_degrees(bounds_.max_angle);
   if (face_seen_.size() < static_cast<std::size_t>(mesh_.face_slots())) face_seen_.resize(mesh_.face_slots(), 0);
   constexpr uint8_t kCandidate = 1, kTouched = 2;
+  // Each block of touched vertices keeps the faces it saw first (the flag
+  // is set atomically: neighbouring vertices share faces).
+  constexpr std::size_t kBlock = 4096;
+  const std::size_t blocks = (touched_.size() + kBlock - 1) / kBlock;
+  std::vector<std::vector<int32_t>> found(blocks);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const tbb::blocked_range<std::size_t>& range) {
+    thread_local std::vector<int32_t> corners;
+    for (std::size_t b = range.begin(); b < range.end(); ++b)
+      for (std::size_t i = b * kBlock; i < std::min(touched_.size(), (b + 1) * kBlock); ++i) {
+        const int32_t v = touched_[i];
+        vertex_marked_[v] = 0;
+        if (v >= mesh_.vertex_slots() || !mesh_.vertex_alive(v)) continue;
+        mesh_.corners_around(v, corners);
+        for (int32_t c : corners) {
+          const int32_t t = CornerMesh::face_of(c);
+          if (!(__atomic_fetch_or(&face_seen_[t], kCandidate | kTouched, __ATOMIC_RELAXED) & kCandidate))
+            found[b].push_back(t);
+        }
+      }
+  });
   std::vector<int32_t> candidates;
-  candidates.reserve(bad_faces_.size() + touched_.size());
-  auto consider = [&](int32_t t, uint8_t flag) {
+  std::size_t total = bad_faces_.size();
+  for (const auto& f : found) total += f.size();
+  candidates.reserve(total);
+  for (const auto& f : found) candidates.insert(candidates.end(), f.begin(), f.end());
+  found.clear();
+  for (int32_t t : bad_faces_) {
     if (!face_seen_[t]) candidates.push_back(t);
-    face_seen_[t] |= kCandidate | flag;
-  };
-  std::vector<int32_t> corners;
-  for (int32_t v : touched_) {
-    vertex_marked_[v] = 0;
-    if (v >= mesh_.vertex_slots() || !mesh_.vertex_alive(v)) continue;
-    mesh_.corners_around(v, corners);
-    for (int32_t c : corners) consider(CornerMesh::face_of(c), kTouched);
+    face_seen_[t] |= kCandidate;
   }
-  for (int32_t t : bad_faces_) consider(t, 0);
   touched_.clear();
   bad_faces_.clear();
   if (touched_bad) touched_bad->clear();
   std::sort(candidates.begin(), candidates.end());
-  for (int32_t t : candidates) {
-    const uint8_t flags = face_seen_[t];
-    face_seen_[t] = 0;
-    if (!mesh_.face_alive(t) || smallest_cosine(mesh_, t) >= cos_bad) continue;
-    bad_faces_.push_back(t);
-    if (touched_bad && (flags & kTouched)) touched_bad->push_back(t);
+  // 1: still bad, 2: still bad and touched.
+  std::vector<uint8_t> verdict(candidates.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidates.size(), 2048), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t i = range.begin(); i < range.end(); ++i) {
+      const int32_t t = candidates[i];
+      const uint8_t flags = face_seen_[t];
+      face_seen_[t] = 0;
+      if (!mesh_.face_alive(t) || smallest_cosine(mesh_, t) >= cos_bad) continue;
+      verdict[i] = (flags & kTouched) ? 2 : 1;
+    }
+  });
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    if (!verdict[i]) continue;
+    bad_faces_.push_back(candidates[i]);
+    if (touched_bad && verdict[i] == 2) touched_bad->push_back(candidates[i]);
   }
 }
 
