@@ -56,7 +56,11 @@ tsan_selftest() {
   if TSAN_OPTIONS="$options" "$exe" race 2> /dev/null; then echo "TSan self-test: the race went unreported"; return 1; fi
   # Without suppressions (TBB's own bookkeeping is reported then), nothing
   # may race with the caller's locals where a finished loop's frames were.
-  if TSAN_OPTIONS="exitcode=0" "$exe" stack 2>&1 | grep -q "#0 write_where_the_loop_was"; then
+  # (Read whole first: grep -q leaving early would end the run by SIGPIPE,
+  # and pipefail would then hide the match.)
+  local reports
+  reports=$(TSAN_OPTIONS="exitcode=0" "$exe" stack 2>&1 || true)
+  if grep -q "#0 write_where_the_loop_was" <<< "$reports"; then
     echo "TSan self-test: the frames a loop left race with its caller"; return 1
   fi
   echo "TSan self-test: the race is reported, the rest is not"
