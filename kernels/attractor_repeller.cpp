@@ -38,9 +38,15 @@ void restore(CornerMesh& mesh, const std::vector<SavedPosition>& saved) {
 }
 
 // Moves each interior ring vertex toward (`toward` > 0) or away from the
-// centre by a non-worsening move, aiming at `toward` of the distance: first
-// straight toward that point (pull_vertex), else by a dart-thrown
-// relocation; returns the old positions of the vertices that moved.
+// centre by a non-worsening move, aiming at `toward` of the distance: the
+// farthest of a few steps straight toward that point (pull_vertex), and, once
+// the triangle's effort has escalated to wide voids (ctx.wide_voids, effort
+// 2 and up), a dart-thrown relocation where no step works. Below that the
+// fallback cost more than it fixed: a ring is a dozen relocations an attempt,
+// most of them for a void that is then not used (27 generated 30k meshes:
+// 77 -> 68 s, all at zero; without the fallback at any effort one of them
+// kept a triangle through 100 rounds). Returns the old positions of the
+// vertices that moved.
 std::vector<SavedPosition> move_ring(OperatorContext& ctx, const VoidRegion& region, double toward,
                                      RandomStream& rng) {
   std::vector<SavedPosition> saved;
@@ -58,7 +64,8 @@ std::vector<SavedPosition> move_ring(OperatorContext& ctx, const VoidRegion& reg
       if (toward > 0 ? d >= old_d : d <= old_d) return -std::numeric_limits<double>::infinity();
       return -norm(p - target);
     };
-    if (pull_vertex(ctx, b, target, prefer) || relocate_vertex(ctx, b, AcceptMode::NonWorsening, rng, prefer))
+    if (pull_vertex(ctx, b, target, prefer) ||
+        (ctx.wide_voids && relocate_vertex(ctx, b, AcceptMode::NonWorsening, rng, prefer)))
       saved.push_back({b, pb});
   }
   return saved;

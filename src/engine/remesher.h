@@ -40,7 +40,7 @@ struct EffortPlan {
   SamplerOptions sampler;
   AngleBounds bounds;
   bool flip = false, relax = false, shake = false, wide = false;
-  bool wide_pulls = false;  // wide voids for the attractor and repeller
+  bool wide_pulls = false;  // wide voids, and dart-thrown pulls, for the attractor and repeller
   int shake_rings = 1;
   // Whether `op` uses wide voids at this level (the pulls have their own).
   bool wide_for(Operator op) const {
