@@ -71,10 +71,11 @@ std::vector<SavedPosition> move_ring(OperatorContext& ctx, const VoidRegion& reg
   return saved;
 }
 
-// Bad triangles with a vertex on the ring: the only ones the pulls change,
-// so fewer of them after the pulls is fewer in the whole mesh.
-int count_bad_around(const CornerMesh& mesh, const VoidRegion& region, double cos_max) {
-  thread_local std::vector<int32_t> faces, corners;
+// The faces with a vertex on the ring: the only ones the pulls change (they
+// move vertices only, so this set stays the same), so fewer bad among them
+// after the pulls is fewer in the whole mesh.
+void faces_around_ring(const CornerMesh& mesh, const VoidRegion& region, std::vector<int32_t>& faces) {
+  thread_local std::vector<int32_t> corners;
   faces.clear();
   for (int32_t b : region.ring) {
     mesh.corners_around(b, corners);
@@ -82,9 +83,31 @@ int count_bad_around(const CornerMesh& mesh, const VoidRegion& region, double co
   }
   std::sort(faces.begin(), faces.end());
   faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+}
+
+int count_bad(const CornerMesh& mesh, const std::vector<int32_t>& faces, double cos_max) {
   int bad = 0;
   for (int32_t f : faces) bad += still_bad(mesh, f, cos_max);
   return bad;
+}
+
+// Pulls the ring (move_ring), then keeps the pulls if they fixed t or left
+// fewer bad triangles around the ring, else tries `resample` and undoes the
+// pulls if that fails too.
+template <class Resample>
+bool pull_ring_then(OperatorContext& ctx, int32_t t, const VoidRegion& region, double toward, RandomStream& rng,
+                    const Resample& resample) {
+  CornerMesh& mesh = ctx.mesh;
+  thread_local std::vector<int32_t> around;
+  faces_around_ring(mesh, region, around);
+  const int bad_before = count_bad(mesh, around, ctx.bounds.cos_max);
+  const auto saved = move_ring(ctx, region, toward, rng);
+  if (saved.empty()) return false;
+  if (!still_bad(mesh, t, ctx.bounds.cos_max)) return true;
+  if (count_bad(mesh, around, ctx.bounds.cos_max) < bad_before) return true;
+  if (resample()) return true;
+  restore(mesh, saved);
+  return false;
 }
 
 }  // namespace
@@ -96,28 +119,13 @@ bool attractor_eject(OperatorContext& ctx, int32_t t, int32_t u, int32_t v, Rand
   edge_star(mesh, u, v, faces);
   VoidRegion region;
   if (!build_closed_void(mesh, faces, region) || region.interior.size() != 2) return false;
-  const int bad_before = count_bad_around(mesh, region, ctx.bounds.cos_max);
-  const auto saved = move_ring(ctx, region, 0.5, rng);
-  if (saved.empty()) return false;
-  if (!still_bad(mesh, t, ctx.bounds.cos_max)) return true;
-  if (count_bad_around(mesh, region, ctx.bounds.cos_max) < bad_before) return true;
-  if (eject_edge(ctx, u, v, ctx.mode, rng)) return true;
-  restore(mesh, saved);
-  return false;
+  return pull_ring_then(ctx, t, region, 0.5, rng, [&] { return eject_edge(ctx, u, v, ctx.mode, rng); });
 }
 
 bool repeller_inject(OperatorContext& ctx, int32_t t, const std::vector<int32_t>& faces, RandomStream& rng) {
-  CornerMesh& mesh = ctx.mesh;
   VoidRegion region;
-  if (!build_closed_void(mesh, faces, region) || !region.interior.empty()) return false;
-  const int bad_before = count_bad_around(mesh, region, ctx.bounds.cos_max);
-  const auto saved = move_ring(ctx, region, -0.3, rng);
-  if (saved.empty()) return false;
-  if (!still_bad(mesh, t, ctx.bounds.cos_max)) return true;
-  if (count_bad_around(mesh, region, ctx.bounds.cos_max) < bad_before) return true;
-  if (inject_into(ctx, faces, ctx.mode, rng)) return true;
-  restore(mesh, saved);
-  return false;
+  if (!build_closed_void(ctx.mesh, faces, region) || !region.interior.empty()) return false;
+  return pull_ring_then(ctx, t, region, -0.3, rng, [&] { return inject_into(ctx, faces, ctx.mode, rng); });
 }
 
 }  // namespace ninety
