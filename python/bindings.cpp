@@ -187,7 +187,7 @@ PYBIND11_MODULE(_ninety, m) {
   m.def("remesh", &remesh, py::arg("V"), py::arg("F"), py::kw_only(), py::arg("max_angle") = 90.0,
         py::arg("min_angle") = py::none(), py::arg("seed") = 1, py::arg("max_passes") = 100,
         py::arg("time_limit") = 300.0, py::arg("threads") = 0, py::arg("darts") = 12,
-        py::arg("schedule") = "hybrid", py::arg("relax_after") = 2,
+        py::arg("schedule") = "hybrid", py::arg("relax_after") = 0,
         py::arg("failures_per_effort") = 5, py::arg("progress") = py::none(),
         R"(Make a triangle mesh non-obtuse.
 

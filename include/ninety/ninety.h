@@ -52,7 +52,7 @@ struct Options {
   // per-patch policy), "fixed" (the reference order), "random" or
   // "learned" (the built-in policy from the first pass); see docs/rl.md.
   std::string schedule = "hybrid";
-  int relax_after = 2;       // fruitless rounds before the partial-improvement mode, >= 0
+  int relax_after = 0;       // fruitless rounds before the partial-improvement mode, >= 0
   int failures_per_effort = 5;  // failed attempts that raise one triangle's effort a level, >= 0 (0: off)
   // Optional: called after every operator pass, on the calling thread.
   std::function<void(const PassInfo&)> on_pass;
