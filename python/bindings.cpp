@@ -188,7 +188,7 @@ PYBIND11_MODULE(_ninety, m) {
         py::arg("min_angle") = py::none(), py::arg("seed") = 1, py::arg("max_passes") = 100,
         py::arg("time_limit") = 300.0, py::arg("threads") = 0, py::arg("darts") = 12,
         py::arg("schedule") = "hybrid", py::arg("relax_after") = 0,
-        py::arg("failures_per_effort") = 5, py::arg("progress") = py::none(),
+        py::arg("failures_per_effort") = 2, py::arg("progress") = py::none(),
         R"(Make a triangle mesh non-obtuse.
 
 V: (n, 3) float array of positions; F: (m, 3) integer array of 0-based vertex

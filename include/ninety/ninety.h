@@ -53,7 +53,7 @@ struct Options {
   // "learned" (the built-in policy from the first pass); see docs/rl.md.
   std::string schedule = "hybrid";
   int relax_after = 0;       // fruitless rounds before the partial-improvement mode, >= 0
-  int failures_per_effort = 5;  // failed attempts that raise one triangle's effort a level, >= 0 (0: off)
+  int failures_per_effort = 2;  // failed attempts that raise one triangle's effort a level, >= 0 (0: off)
   // Optional: called after every operator pass, on the calling thread.
   std::function<void(const PassInfo&)> on_pass;
   // Optional: polled between triangles; returning true ends the run at the

@@ -28,8 +28,12 @@ struct RemeshOptions {
   int stuck_rounds_before_relaxing = 0;
   int stuck_rounds_before_shaking = 4;   // then assisted relocations and random non-worsening moves around survivors
   // A triangle that has failed this many attempts gets one more effort level
-  // than the round's, on its own (0: the round's effort for all).
-  int failures_per_effort = 5;
+  // than the round's, on its own (0: the round's effort for all). 2, was 5:
+  // with the improving retry from the start, escalating sooner ends
+  // marching-cubes runs in 3-5 rounds instead of 8-18 (27 generated 30k
+  // meshes: 29 s against 37 s); 1 was faster still but left a triangle of
+  // the hemisphere in 1 of 5 engine seeds, 2 none.
+  int failures_per_effort = 2;
   int assisted_tries = 6;  // moves tried per neighbour in an assisted relocation
   int sweeps_per_pass = 4;  // a pass retries what its own edits touched, at most this many sweeps in all
   double sweep_success_share = 0.1;  // ... while a sweep fixes at least this share of its attempts
