@@ -74,3 +74,35 @@ TEST_CASE("e2e: dataset meshes (../shared/data/meshimp)", "[e2e][dataset]") {
     SECTION(name) { remesh_and_check(path, ".obj"); }
   }
 }
+
+TEST_CASE("engine: on_progress reports within every pass and ends at the pass's counts", "[e2e]") {
+  const FlatMesh input = read_mesh(test::bundled("dr_femur.obj"));
+  RemeshOptions options;
+  options.quiet = true;
+  Remesher remesher(input, options);
+  std::vector<PassProgress> seen;  // since the last pass ended
+  int passes = 0, mismatched = 0, unordered = 0, silent = 0;
+  remesher.on_progress = [&](const PassProgress& p) {
+    if (!seen.empty() && (p.attempts < seen.back().attempts || p.successes < seen.back().successes ||
+                          p.sweep < seen.back().sweep))
+      ++unordered;
+    seen.push_back(p);
+  };
+  remesher.on_pass = [&](const PassResult& pass, const ScheduleState&) {
+    ++passes;
+    if (seen.empty()) {
+      ++silent;
+    } else if (seen.back().attempts != pass.counters.attempts || seen.back().successes != pass.counters.successes ||
+               seen.back().op != pass.op) {
+      ++mismatched;
+    }
+    seen.clear();
+  };
+  FixedSchedule schedule;
+  const RemeshReport report = remesher.run(schedule);
+  CHECK(report.out.obtuse == 0);
+  CHECK(passes > 1);
+  CHECK(silent == 0);
+  CHECK(mismatched == 0);
+  CHECK(unordered == 0);
+}

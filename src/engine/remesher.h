@@ -23,6 +23,14 @@
 
 namespace ninety {
 
+// Where a pass is, between two chunks of its candidates (see on_progress).
+struct PassProgress {
+  Operator op = Operator::Relocation;  // the pass's operator (with a chooser, per triangle)
+  int sweep = 0;                        // 0 for the first sweep over the bad triangles
+  int64_t attempts = 0, successes = 0;  // so far in this pass, all sweeps
+  int64_t waiting = 0;                  // candidates of this sweep not yet attempted
+};
+
 struct PassResult {
   Operator op = Operator::Relocation;
   int64_t obtuse_before = 0, obtuse_after = 0;
@@ -60,6 +68,9 @@ class Remesher {
   RemeshReport run(Schedule& schedule);
   // Called after every pass (progress display, invariant checks in tests).
   std::function<void(const PassResult&, const ScheduleState&)> on_pass;
+  // Called within a pass after each chunk of candidates (up to 2^18 of
+  // them; a huge mesh's first pass takes minutes), at a serial point.
+  std::function<void(const PassProgress&)> on_progress;
   // Polled between triangles: true stops the run at the next safe point.
   std::function<bool()> should_stop;
 

@@ -92,8 +92,28 @@ int remesh_command(int argc, char** argv) {
   validate_mesh(input, in, &face_lines);
 
   const auto started = std::chrono::steady_clock::now();
+  auto seconds_since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
   Remesher remesher(input, opt);
   remesher.should_stop = [] { return stop_requested(); };
+  if (!opt.quiet)
+    std::fprintf(stderr, "set up: %lld triangles, %lld obtuse  %8.2f s\n",
+                 static_cast<long long>(remesher.mesh().live_faces()),
+                 static_cast<long long>(remesher.tracked_bad()), seconds_since(started));
+  // Within a pass, a line at most every few seconds: a huge mesh's first
+  // pass takes minutes, and a silent terminal looks like a hang.
+  constexpr double kProgressEvery = 5.0;
+  auto last_line = std::chrono::steady_clock::now();
+  remesher.on_progress = [&](const PassProgress& p) {
+    if (opt.quiet || seconds_since(last_line) < kProgressEvery) return;
+    last_line = std::chrono::steady_clock::now();
+    std::fprintf(stderr, "pass %4d %-19s sweep %d: %lld tried, %lld fixed, %lld to go  %8.2f s\n",
+                 remesher.state().operator_pass + 1,
+                 schedule->patch_chooser() ? "per-patch" : operator_name(p.op), p.sweep + 1,
+                 static_cast<long long>(p.attempts), static_cast<long long>(p.successes),
+                 static_cast<long long>(p.waiting), seconds_since(started));
+  };
   std::unique_ptr<PassChecker> checker;
   if (args.has("check")) checker = std::make_unique<PassChecker>(remesher);
   remesher.on_pass = [&](const PassResult& pass, const ScheduleState& state) {
@@ -103,13 +123,13 @@ int remesh_command(int argc, char** argv) {
         throw std::runtime_error("--check: after pass " + std::to_string(state.operator_pass) + " (" +
                                  operator_name(pass.op) + "): " + broken);
     }
+    last_line = std::chrono::steady_clock::now();
     if (!opt.quiet)
       std::fprintf(stderr, "pass %4d %-19s obtuse %9lld -> %9lld  (%lld/%lld)  %8.2f s\n", state.operator_pass,
                    schedule->patch_chooser() ? "per-patch" : operator_name(pass.op),
                    static_cast<long long>(pass.obtuse_before),
                    static_cast<long long>(pass.obtuse_after), static_cast<long long>(pass.counters.successes),
-                   static_cast<long long>(pass.counters.attempts),
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+                   static_cast<long long>(pass.counters.attempts), seconds_since(started));
   };
   RemeshReport report = remesher.run(*schedule);
 
