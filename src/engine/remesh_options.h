@@ -23,8 +23,9 @@ struct RemeshOptions {
   // Rounds without progress before a failed strict attempt is retried in
   // the partial-improvement mode (commit when the patch's obtuse count
   // drops). 0, from the first attempt: on marching-cubes meshes the first
-  // relocation pass then leaves 16% of the obtuse triangles, not 44%, and a
-  // 1M sphere takes 52 s, not 84-91 s; the data set is level (README).
+  // relocation pass then left 16% of the obtuse triangles, not 44%, and a
+  // 1M sphere took 52 s, not 84-91 s (both with failures_per_effort at 5);
+  // the data set is level (README).
   int stuck_rounds_before_relaxing = 0;
   int stuck_rounds_before_shaking = 4;   // then assisted relocations and random non-worsening moves around survivors
   // A triangle that has failed this many attempts gets one more effort level
