@@ -290,18 +290,36 @@ TEST_CASE("api: on_pass reports every pass and should_stop ends the run with the
   const Arrays in = femur();
   ninety::Options o = one_thread();
   std::vector<ninety::PassInfo> passes;
+  // The last progress report before each pass ends, and those that disagree with it.
+  std::vector<ninety::ProgressInfo> last_progress;
+  int progress_mismatched = 0;
+  o.on_progress = [&](const ninety::ProgressInfo& p) {
+    if (last_progress.size() == passes.size()) last_progress.push_back(p);
+    if (p.operator_pass != static_cast<int>(passes.size()) + 1 || p.attempts < last_progress.back().attempts)
+      ++progress_mismatched;
+    last_progress.back() = p;
+  };
   o.on_pass = [&](const ninety::PassInfo& p) { passes.push_back(p); };
   std::vector<double> V;
   std::vector<std::int32_t> F;
   const ninety::Report r = ninety::remesh(in.V, in.F, V, F, o);
   REQUIRE(!passes.empty());
+  CHECK(progress_mismatched == 0);
+  REQUIRE(last_progress.size() == passes.size());
+  for (std::size_t i = 0; i < passes.size(); ++i) {
+    CHECK(last_progress[i].op == passes[i].op);
+    CHECK(last_progress[i].attempts == passes[i].attempts);
+    CHECK(last_progress[i].successes == passes[i].successes);
+  }
   CHECK(static_cast<int>(passes.size()) == r.operator_passes);
   CHECK(passes.front().op == "relocation");
+  CHECK(passes.front().operator_pass == 1);
   CHECK(passes.front().obtuse_before == 1035);
   CHECK(passes.back().obtuse_after == 0);
 
   int polls = 0;
   o.on_pass = nullptr;
+  o.on_progress = nullptr;
   o.should_stop = [&] { return ++polls > 2; };
   const ninety::Report stopped = ninety::remesh(in.V, in.F, V, F, o);
   CHECK(stopped.stop_reason == "interrupted");

@@ -34,10 +34,19 @@ std::string version();
 
 // What one pass of the run did (for Options::on_pass).
 struct PassInfo {
-  int operator_pass = 0;        // 0-based index of this single-operator pass
+  int operator_pass = 0;        // number of this single-operator pass, from 1 (the CLI's "pass N")
   std::string op;               // "relocation", "ejection", "injection", "attractor_ejection", "repeller_injection"
   std::int64_t obtuse_before = 0, obtuse_after = 0;
   std::int64_t attempts = 0, successes = 0;
+};
+
+// Where a running pass is (for Options::on_progress).
+struct ProgressInfo {
+  int operator_pass = 0;        // number of the pass under way, from 1, as in PassInfo
+  std::string op;               // its operator, as in PassInfo::op
+  int sweep = 0;                // 0-based sweep of the pass over its bad triangles
+  std::int64_t attempts = 0, successes = 0;  // so far in this pass
+  std::int64_t waiting = 0;     // triangles of this sweep not yet attempted
 };
 
 struct Options {
@@ -56,6 +65,9 @@ struct Options {
   int failures_per_effort = 2;  // failed attempts that raise one triangle's effort a level, >= 0 (0: off)
   // Optional: called after every operator pass, on the calling thread.
   std::function<void(const PassInfo&)> on_pass;
+  // Optional: called within every pass after each batch of up to 2^18
+  // triangles, on the calling thread (a 20M-triangle first pass takes minutes).
+  std::function<void(const ProgressInfo&)> on_progress;
   // Optional: polled between triangles; returning true ends the run at the
   // next safe point with stop_reason "interrupted" (the mesh so far is kept).
   std::function<bool()> should_stop;

@@ -164,6 +164,17 @@ Report run(const FlatMesh& input, const Options& options, std::vector<double>& V
       info.successes = pass.counters.successes;
       options.on_pass(info);
     };
+  if (options.on_progress)
+    remesher.on_progress = [&](const PassProgress& p) {
+      ProgressInfo info;
+      info.operator_pass = remesher.state().operator_pass + 1;  // counted when the pass ends
+      info.op = operator_name(p.op);
+      info.sweep = p.sweep;
+      info.attempts = p.attempts;
+      info.successes = p.successes;
+      info.waiting = p.waiting;
+      options.on_progress(info);
+    };
   if (options.should_stop) remesher.should_stop = options.should_stop;
   const RemeshReport r = remesher.run(*schedule);
   from_flat(remesher.result(), V_out, F_out);
