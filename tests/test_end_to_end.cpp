@@ -93,7 +93,7 @@ TEST_CASE("engine: on_progress reports within every pass and ends at the pass's 
     if (seen.empty()) {
       ++silent;
     } else if (seen.back().attempts != pass.counters.attempts || seen.back().successes != pass.counters.successes ||
-               seen.back().op != pass.op) {
+               seen.back().op != pass.op || seen.back().operator_pass != passes) {
       ++mismatched;
     }
     seen.clear();

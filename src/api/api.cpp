@@ -167,7 +167,7 @@ Report run(const FlatMesh& input, const Options& options, std::vector<double>& V
   if (options.on_progress)
     remesher.on_progress = [&](const PassProgress& p) {
       ProgressInfo info;
-      info.operator_pass = remesher.state().operator_pass + 1;  // counted when the pass ends
+      info.operator_pass = p.operator_pass;
       info.op = operator_name(p.op);
       info.sweep = p.sweep;
       info.attempts = p.attempts;

@@ -540,7 +540,7 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
       later.insert(later.end(), pending.begin() + static_cast<std::ptrdiff_t>(next), pending.end());
       pending.swap(later);
       if (on_progress)
-        on_progress({op, sweep, result.counters.attempts, result.counters.successes,
+        on_progress({state_.operator_pass + 1, op, sweep, result.counters.attempts, result.counters.successes,
                      static_cast<int64_t>(pending.size())});
     }
     const int64_t tried = result.counters.attempts - at_start.attempts;

@@ -25,6 +25,7 @@ namespace ninety {
 
 // Where a pass is, between two chunks of its candidates (see on_progress).
 struct PassProgress {
+  int operator_pass = 1;               // the pass's number, from 1 (as on_pass's state counts it)
   Operator op = Operator::Relocation;  // the pass's operator (with a chooser, per triangle)
   int sweep = 0;                        // 0 for the first sweep over the bad triangles
   int64_t attempts = 0, successes = 0;  // so far in this pass, all sweeps

@@ -109,8 +109,7 @@ int remesh_command(int argc, char** argv) {
     if (opt.quiet || seconds_since(last_line) < kProgressEvery) return;
     last_line = std::chrono::steady_clock::now();
     std::fprintf(stderr, "pass %4d %-19s sweep %d: %lld tried, %lld fixed, %lld to go  %8.2f s\n",
-                 remesher.state().operator_pass + 1,
-                 schedule->patch_chooser() ? "per-patch" : operator_name(p.op), p.sweep + 1,
+                 p.operator_pass, schedule->patch_chooser() ? "per-patch" : operator_name(p.op), p.sweep + 1,
                  static_cast<long long>(p.attempts), static_cast<long long>(p.successes),
                  static_cast<long long>(p.waiting), seconds_since(started));
   };
