@@ -72,8 +72,8 @@ std::vector<SavedPosition> move_ring(OperatorContext& ctx, const VoidRegion& reg
 }
 
 // The faces with a vertex on the ring: the only ones the pulls change (they
-// move vertices only, so this set stays the same), so fewer bad among them
-// after the pulls is fewer in the whole mesh.
+// move vertices only, so this set stays the same and alive), so fewer bad
+// among them (bad_among) after the pulls is fewer in the whole mesh.
 void faces_around_ring(const CornerMesh& mesh, const VoidRegion& region, std::vector<int32_t>& faces) {
   thread_local std::vector<int32_t> corners;
   faces.clear();
@@ -85,12 +85,6 @@ void faces_around_ring(const CornerMesh& mesh, const VoidRegion& region, std::ve
   faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
 }
 
-int count_bad(const CornerMesh& mesh, const std::vector<int32_t>& faces, double cos_max) {
-  int bad = 0;
-  for (int32_t f : faces) bad += still_bad(mesh, f, cos_max);
-  return bad;
-}
-
 // Pulls the ring (move_ring), then keeps the pulls if they fixed t or left
 // fewer bad triangles around the ring, else tries `resample` and undoes the
 // pulls if that fails too.
@@ -100,11 +94,11 @@ bool pull_ring_then(OperatorContext& ctx, int32_t t, const VoidRegion& region, d
   CornerMesh& mesh = ctx.mesh;
   thread_local std::vector<int32_t> around;
   faces_around_ring(mesh, region, around);
-  const int bad_before = count_bad(mesh, around, ctx.bounds.cos_max);
+  const int32_t bad_before = bad_among(mesh, around, ctx.bounds.cos_max);
   const auto saved = move_ring(ctx, region, toward, rng);
   if (saved.empty()) return false;
   if (!still_bad(mesh, t, ctx.bounds.cos_max)) return true;
-  if (count_bad(mesh, around, ctx.bounds.cos_max) < bad_before) return true;
+  if (bad_among(mesh, around, ctx.bounds.cos_max) < bad_before) return true;
   if (resample()) return true;
   restore(mesh, saved);
   return false;
