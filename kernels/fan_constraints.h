@@ -84,6 +84,13 @@ class FanConstraints {
   // before any dart. See fan_slab_clip.cpp.
   bool may_hold_apex(const SampleDomain& domain) const;
   bool can_rule_out() const { return allowed_obtuse() <= 0 && bounds_.max_angle <= 90.0; }
+  // True when the slabs and fold wedges of all ring edges (the convex
+  // conditions may_hold_apex clips by) have no point in common anywhere
+  // within `reach` of the ring's centre, by a margin far above rounding:
+  // then may_hold_apex is false for every domain within that reach, and the
+  // void is hopeless before the surface is even queried. A small linear
+  // program, no domain needed; false says nothing. See fan_slab_clip.cpp.
+  bool convex_conditions_disjoint(double reach) const;
 
   Vec3 center() const { return center_; }  // centroid of the ring
   double radius() const { return radius_; }  // ring's distance from its centroid
@@ -96,6 +103,10 @@ class FanConstraints {
   // degrees at p (decided by signs only; a verdict of the full test too
   // when the bound's cosine is positive). See score().
   bool obtuse_by_sign(Vec3 p, int32_t allowed) const;
+  // The two plane normals (through edge i's a) of each edge's fold wedge,
+  // zero where an edge has none; false when the fold bound allows 90
+  // degrees or more and no wedge applies.
+  bool fold_wedges(std::vector<Vec3>& wedge) const;
 
   AngleBounds bounds_;
   AcceptMode mode_;

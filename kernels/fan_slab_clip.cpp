@@ -23,6 +23,7 @@
 #include <utility>
 
 #include "kernels/fan_constraints.h"
+#include "kernels/halfspace_program.h"
 
 namespace ninety {
 
@@ -60,6 +61,26 @@ void clip_polygon(const Polygon& in, Vec3 origin, Vec3 dir, Polygon& out) {
 
 }  // namespace
 
+bool FanConstraints::fold_wedges(std::vector<Vec3>& wedge) const {
+  // From the cosine the exact test uses, so the two cannot disagree.
+  const double fold = std::acos(std::clamp(bounds_.cos_fold, -1.0, 1.0)) / kDegree + kWedgeSlack;
+  if (!(fold < 90.0)) return false;
+  const double s = std::sin(fold * kDegree), c = std::cos(fold * kDegree);
+  wedge.resize(2 * static_cast<std::size_t>(m_));
+  for (int32_t i = 0; i < m_; ++i) {
+    const RingEdge& g = edges_[i];
+    wedge[2 * i] = wedge[2 * i + 1] = Vec3{};  // a zero normal clips nothing
+    if (!(g.len > 0)) continue;
+    const Vec3 along = (1.0 / g.len) * g.e, off_line = cross(g.inner, along);
+    // inner is a unit normal of a triangle on this edge, so nearly 1 here.
+    if (!(norm(off_line) > 0.5)) continue;
+    const Vec3 centre = normalized(off_line), side = cross(along, centre);
+    wedge[2 * i] = s * centre - c * side;
+    wedge[2 * i + 1] = s * centre + c * side;
+  }
+  return true;
+}
+
 bool FanConstraints::may_hold_apex(const SampleDomain& domain) const {
   if (domain.arity != 3) return true;
   if (4 * m_ + 3 > kMaxPolygon) return true;  // no verdict: let the darts decide
@@ -69,24 +90,7 @@ bool FanConstraints::may_hold_apex(const SampleDomain& domain) const {
   // bound of the removed normal exactly when that offset lies within it of
   // centre = inner x e / |e|.
   thread_local std::vector<Vec3> wedge;  // two plane normals per edge, through a
-  // From the cosine the exact test uses, so the two cannot disagree.
-  const double fold = std::acos(std::clamp(bounds_.cos_fold, -1.0, 1.0)) / kDegree + kWedgeSlack;
-  const bool use_wedges = fold < 90.0;
-  if (use_wedges) {
-    const double s = std::sin(fold * kDegree), c = std::cos(fold * kDegree);
-    wedge.resize(2 * static_cast<std::size_t>(m_));
-    for (int32_t i = 0; i < m_; ++i) {
-      const RingEdge& g = edges_[i];
-      wedge[2 * i] = wedge[2 * i + 1] = Vec3{};  // a zero normal clips nothing
-      if (!(g.len > 0)) continue;
-      const Vec3 along = (1.0 / g.len) * g.e, off_line = cross(g.inner, along);
-      // inner is a unit normal of a triangle on this edge, so nearly 1 here.
-      if (!(norm(off_line) > 0.5)) continue;
-      const Vec3 centre = normalized(off_line), side = cross(along, centre);
-      wedge[2 * i] = s * centre - c * side;
-      wedge[2 * i + 1] = s * centre + c * side;
-    }
-  }
+  const bool use_wedges = fold_wedges(wedge);
   double ring_size2 = 0;  // the longest ring edge, squared
   for (int32_t i = 0; i < m_; ++i) ring_size2 = std::max(ring_size2, edges_[i].len2);
   int32_t last_cut = 0;  // the edge that emptied the last triangle empties most others too
@@ -133,6 +137,43 @@ bool FanConstraints::may_hold_apex(const SampleDomain& domain) const {
     if (!in_some_ball) return true;
   }
   return false;
+}
+
+bool FanConstraints::convex_conditions_disjoint(double reach) const {
+  // No verdict where may_hold_apex gives none either.
+  if (4 * m_ + 3 > kMaxPolygon || !(reach > 0)) return false;
+  // Each condition as dot(p - origin, dir) >= 0 with a unit dir, its plane
+  // moved out by a margin: a point that passes the exact clips (up to their
+  // rounding) passes these by far, so when these have no common point the
+  // clips leave nothing of any domain triangle, and the verdicts agree.
+  thread_local std::vector<HalfSpace> cuts;
+  thread_local std::vector<Vec3> wedge;
+  double ring_length = 0;
+  for (int32_t i = 0; i < m_; ++i) ring_length = std::max(ring_length, edges_[i].len);
+  const double coordinates = std::max({std::abs(center_.x), std::abs(center_.y), std::abs(center_.z), reach});
+  const double margin = 1e-9 * ring_length + 1e-10 * coordinates;
+  cuts.clear();
+  auto add = [&](Vec3 origin, Vec3 dir) {
+    const double length = norm(dir);
+    if (!(length > 0)) return;  // a zero normal clips nothing
+    const Vec3 unit = (1.0 / length) * dir;
+    cuts.push_back({origin - margin * unit, unit});
+  };
+  for (int32_t i = 0; i < m_; ++i) {
+    add(edges_[i].a, edges_[i].e);
+    add(edges_[i].b, -1.0 * edges_[i].e);
+  }
+  if (fold_wedges(wedge))
+    for (int32_t i = 0; i < m_; ++i) {
+      add(edges_[i].a, wedge[2 * i]);
+      add(edges_[i].a, wedge[2 * i + 1]);
+    }
+  // The ring's centre passing them all is the usual case for a void that
+  // has an apex: nothing to prove, no program to solve.
+  bool centre_passes = true;
+  for (std::size_t j = 0; j < cuts.size() && centre_passes; ++j)
+    centre_passes = dot(center_ - cuts[j].origin, cuts[j].dir) >= 0;
+  return !centre_passes && !cube_meets_halfspaces(center_, reach, cuts);
 }
 
 }  // namespace ninety

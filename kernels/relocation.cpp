@@ -89,6 +89,12 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
     star.assign(1, position(mesh, v));
     for (int32_t w : region.ring) star.push_back(position(mesh, w));
     if (HopelessStarMemo::known(v, star, ctx.bounds.cos_fold)) return false;
+    // Most hopeless stars are told by their ring alone, without the surface
+    // (every surface point is within the bounding box's diagonal of it).
+    if (fan.convex_conditions_disjoint(ctx.surface.bbox_diagonal() + fan.radius())) {
+      HopelessStarMemo::remember(v, star, ctx.bounds.cos_fold);
+      return false;
+    }
   }
   surface_domain(ctx.surface, fan.center(), fan.radius(), fan.mean_normal(), domain);
   if (fan.can_rule_out() && !fan.may_hold_apex(domain)) {

@@ -17,11 +17,14 @@ int32_t refill_with(OperatorContext& ctx, const VoidRegion& region, Vec3 p) {
 bool resample_closed_void(OperatorContext& ctx, const VoidRegion& region, AcceptMode mode, RandomStream& rng) {
   FanConstraints fan(ctx.mesh, region, ctx.bounds, mode);
   if (mode == AcceptMode::Improving && fan.old_obtuse() == 0) return false;
+  // No point anywhere can be the new apex (told by the ring alone, as in
+  // relocate_vertex), or none under the void: hopeless, no dart needed.
+  const bool can_rule_out = fan.can_rule_out();
+  if (can_rule_out && fan.convex_conditions_disjoint(ctx.surface.bbox_diagonal() + fan.radius())) return false;
   // Scratch kept per thread (a resample never runs inside another one).
   thread_local SampleDomain domain;
   surface_domain(ctx.surface, fan.center(), fan.radius(), fan.mean_normal(), domain);
-  // No point under the void can be the new apex: hopeless, no dart needed.
-  if (fan.can_rule_out() && !fan.may_hold_apex(domain)) return false;
+  if (can_rule_out && !fan.may_hold_apex(domain)) return false;
   // The ring lies on the surface, within fan.radius() of its centre.
   std::vector<Vec3> seeds{ctx.surface.closest_point(fan.center(), fan.radius()).point};
   auto score = [&](Vec3 p) { return fan.score(p); };

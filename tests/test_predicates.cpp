@@ -195,7 +195,7 @@ TEST_CASE("predicates: where the verdict rules a domain out, no point of it is a
   // them: a false verdict must never hide an acceptable point (sampled), and
   // both verdicts must occur, so the check has something to check.
   RandomStream rng(7, 1);
-  int met = 0, not_met = 0;
+  int met = 0, not_met = 0, ring_only = 0;
   for (int trial = 0; trial < 600; ++trial) {
     const int n = 4 + trial % 5;
     FlatMesh flat;
@@ -216,6 +216,12 @@ TEST_CASE("predicates: where the verdict rules a domain out, no point of it is a
     const Vec3 c{1.2 * (rng.uniform() - 0.5), 1.2 * (rng.uniform() - 0.5), 0.6 * (rng.uniform() - 0.5)};
     for (int k = 0; k < 3; ++k)
       domain.points.push_back(c + Vec3{0.6 * (rng.uniform() - 0.5), 0.6 * (rng.uniform() - 0.5), 0.2 * rng.uniform()});
+    // The ring-only verdict (every domain point is within 10 of the
+    // centre) never rules out what the domain's verdict keeps.
+    if (fan.convex_conditions_disjoint(10.0)) {
+      ++ring_only;
+      REQUIRE_FALSE(fan.may_hold_apex(domain));
+    }
     if (fan.may_hold_apex(domain)) {
       ++met;
       continue;
@@ -227,6 +233,40 @@ TEST_CASE("predicates: where the verdict rules a domain out, no point of it is a
   }
   CHECK(met > 20);
   CHECK(not_met > 20);
+  CHECK(ring_only > 20);
+  CHECK(ring_only < not_met);  // it proves less than the domain's clipping
+}
+
+TEST_CASE("predicates: the ring-only verdict: slabs that share no point, without a surface", "[predicates]") {
+  // A star whose ring is a parallelogram sheared so far that its bottom
+  // edge's slab (0 <= x <= 1) and its top edge's (2 <= x <= 3) do not meet.
+  FlatMesh flat;
+  flat.add_vertex(1.5, 0.5, 0);
+  flat.add_vertex(0, 0, 0);
+  flat.add_vertex(1, 0, 0);
+  flat.add_vertex(3, 1, 0);
+  flat.add_vertex(2, 1, 0);
+  for (int i = 0; i < 4; ++i) flat.add_face(0, 1 + i, 1 + (i + 1) % 4);
+  CornerMesh mesh = CornerMesh::from_flat(flat);
+  const VoidRegion region = star_of_centre(mesh);
+  FanConstraints fan(mesh, region, bounds(90, 0), AcceptMode::Strict);
+  REQUIRE(fan.can_rule_out());
+  CHECK(fan.convex_conditions_disjoint(100.0));
+  SampleDomain everywhere;
+  everywhere.points = {{-50, -50, 0}, {50, -50, 0}, {0, 50, 0}};
+  CHECK_FALSE(fan.may_hold_apex(everywhere));
+  // Sheared less (top edge from x = 0.5 to 1.5): the slabs meet, and the
+  // ring alone proves nothing.
+  CornerMesh milder = CornerMesh::from_flat(flat);
+  milder.x[3] = 1.5;
+  milder.x[4] = 0.5;
+  milder.x[0] = 0.75;
+  FanConstraints fine(milder, star_of_centre(milder), bounds(90, 0), AcceptMode::Strict);
+  CHECK_FALSE(fine.convex_conditions_disjoint(100.0));
+  // A regular hexagon star: its centre passes every condition.
+  CornerMesh hexagon = CornerMesh::from_flat(regular_fan(6));
+  FanConstraints regular(hexagon, star_of_centre(hexagon), bounds(90, 0), AcceptMode::Strict);
+  CHECK_FALSE(regular.convex_conditions_disjoint(100.0));
 }
 
 TEST_CASE("predicates: closest points on triangles and segments", "[predicates]") {
