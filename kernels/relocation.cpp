@@ -17,6 +17,17 @@ namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
+// The preference's value where the fan accepts p, else -infinity. The
+// preference is asked first: a point it refuses (an attractor's pull that
+// would move away from the centre) is refused whatever the fan says, and it
+// costs one distance against the fan's dozen angles.
+double score_with_preference(const FanConstraints& fan, const Preference& preference, Vec3 p) {
+  if (!preference) return fan.score(p);
+  const double preferred = preference(p);
+  if (!std::isfinite(preferred)) return -std::numeric_limits<double>::infinity();
+  return std::isfinite(fan.score(p)) ? preferred : -std::numeric_limits<double>::infinity();
+}
+
 // The void of an interior vertex: its star, with v the only vertex inside.
 bool interior_star_void(const CornerMesh& mesh, int32_t v, VoidRegion& region) {
   thread_local std::vector<int32_t> star;  // scratch: no allocation per call
@@ -55,11 +66,7 @@ bool relocate_boundary_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, 
   if (!boundary_path(ctx, before, after, pieces, piece_segment)) return false;
 
   FanConstraints fan(mesh, region, ctx.bounds, mode);
-  auto score = [&](Vec3 p) {
-    double sc = fan.score(p);
-    if (preference && std::isfinite(sc)) sc = preference(p);
-    return sc;
-  };
+  auto score = [&](Vec3 p) { return score_with_preference(fan, preference, p); };
   SampleResult r = throw_darts(pieces, {}, ctx.sampler, rng, score, nullptr);
   ctx.darts += r.darts;
   if (!r.found) return false;
@@ -104,11 +111,7 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
   seeds.clear();
   // The ring lies on the surface, within fan.radius() of its centre.
   if (!preference) seeds.push_back(ctx.surface.closest_point(fan.center(), fan.radius()).point);
-  auto score = [&](Vec3 p) {
-    double sc = fan.score(p);
-    if (preference && std::isfinite(sc)) sc = preference(p);
-    return sc;
-  };
+  auto score = [&](Vec3 p) { return score_with_preference(fan, preference, p); };
   SampleResult r = throw_darts(domain, seeds, ctx.sampler, rng, score, fan.pruner());
   ctx.darts += r.darts;
   if (!r.found) return false;
@@ -131,7 +134,7 @@ bool pull_vertex(OperatorContext& ctx, int32_t v, Vec3 target, const Preference&
     // v itself lies on the surface, step * |target - from| away.
     const Vec3 q = ctx.surface.closest_point(from + step * (target - from), step * norm(target - from)).point;
     ++ctx.darts;
-    if (!std::isfinite(fan.score(q)) || !std::isfinite(preference(q))) continue;
+    if (!std::isfinite(score_with_preference(fan, preference, q))) continue;
     mesh.x[v] = q.x;
     mesh.y[v] = q.y;
     mesh.z[v] = q.z;
