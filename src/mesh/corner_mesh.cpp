@@ -72,6 +72,19 @@ void CornerMesh::corners_around(int32_t v, std::vector<int32_t>& out) const {
   out.clear();
   const int32_t start = vertex_corner[v];
   if (start < 0) return;
+  // Most vertices are interior: one walk counter-clockwise, round to the
+  // start, gives their corners; the order below begins one step past the
+  // start, so rotate. A walk that meets the boundary starts over.
+  for (int32_t c = start;;) {
+    out.push_back(c);
+    c = swing_ccw(c);
+    if (c == start) {
+      std::rotate(out.begin(), out.begin() + 1, out.end());
+      return;
+    }
+    if (c < 0) break;
+  }
+  out.clear();
   // Walk clockwise to the boundary (or all the way round).
   int32_t first = start;
   for (;;) {
