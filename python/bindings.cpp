@@ -121,7 +121,7 @@ py::dict stats_dict(const ninety::Stats& s) {
 
 py::tuple remesh(const py::handle& V, const py::handle& F, double max_angle, py::object min_angle, std::uint64_t seed,
                  int max_passes, double time_limit, int threads, int darts, const std::string& schedule,
-                 int relax_after, int failures_per_effort, py::object progress) {
+                 int relax_after, int failures_per_effort, py::object progress, py::object within_pass) {
   const std::vector<double> v = vertices_from(V, "V");
   const std::vector<std::int32_t> f = faces_from(F, "F");
   ninety::Options options;
@@ -159,6 +159,25 @@ py::tuple remesh(const py::handle& V, const py::handle& F, double max_angle, py:
         python_error = true;
       }
     };
+  // Within a pass (a huge mesh's first one takes minutes): where it is.
+  if (!within_pass.is_none())
+    options.on_progress = [&](const ninety::ProgressInfo& info) {
+      py::gil_scoped_acquire gil;
+      if (python_error) return;
+      try {
+        py::dict d;
+        d["operator_pass"] = info.operator_pass;
+        d["operator"] = info.op;
+        d["sweep"] = info.sweep;
+        d["attempts"] = info.attempts;
+        d["successes"] = info.successes;
+        d["waiting"] = info.waiting;
+        within_pass(d);
+      } catch (py::error_already_set& e) {
+        e.restore();
+        python_error = true;
+      }
+    };
   options.should_stop = [&]() {
     py::gil_scoped_acquire gil;
     if (python_error) return true;
@@ -188,7 +207,7 @@ PYBIND11_MODULE(_ninety, m) {
         py::arg("min_angle") = py::none(), py::arg("seed") = 1, py::arg("max_passes") = 100,
         py::arg("time_limit") = 300.0, py::arg("threads") = 0, py::arg("darts") = 12,
         py::arg("schedule") = "hybrid", py::arg("relax_after") = 0,
-        py::arg("failures_per_effort") = 2, py::arg("progress") = py::none(),
+        py::arg("failures_per_effort") = 2, py::arg("progress") = py::none(), py::arg("within_pass") = py::none(),
         R"(Make a triangle mesh non-obtuse.
 
 V: (n, 3) float array of positions; F: (m, 3) integer array of 0-based vertex
@@ -205,7 +224,9 @@ relax_after: fruitless
 rounds before the partial-improvement mode; failures_per_effort: failed
 attempts that raise one triangle's effort a level (0: off); progress: called after every
 operator pass with a dict (operator_pass, operator, obtuse_before,
-obtuse_after, attempts, successes).
+obtuse_after, attempts, successes); within_pass: called within every pass
+after each batch of up to 2^18 triangles with a dict (operator_pass, operator,
+sweep, attempts, successes, waiting), where a long pass is.
 
 Returns (V_out float64 (k, 3), F_out int32 (l, 3), report dict); the report
 has the keys of `ninety remesh --report` (stop_reason is "non-obtuse" when

@@ -49,6 +49,18 @@ def test_remesh_femur():
     assert set(report["operators"]) == {"relocation", "ejection", "injection", "attractor_ejection",
                                         "repeller_injection"}
     assert len(passes) == report["operator_passes"] and passes[0]["operator"] == "relocation"
+    # Within every pass: counts that never go down, and the pass's last report
+    # has the operator and the counts the pass then reports.
+    within, passes_w = [], []
+    _, _, report_w = ninety.remesh(V, F, max_angle=90, threads=1, within_pass=within.append,
+                                   progress=passes_w.append)
+    assert passes_w == passes and report_w["operator_passes"] == report["operator_passes"]
+    for p in passes_w:
+        mine = [w for w in within if w["operator_pass"] == p["operator_pass"]]
+        assert mine, p
+        assert all(a["attempts"] <= b["attempts"] and a["successes"] <= b["successes"] for a, b in zip(mine, mine[1:]))
+        assert mine[-1]["operator"] == p["operator"]
+        assert (mine[-1]["attempts"], mine[-1]["successes"]) == (p["attempts"], p["successes"])
     assert V2.dtype == np.float64 and F2.dtype == np.int32 and V2.shape[1] == 3 and F2.shape[1] == 3
     assert ninety.stats(V2, F2)["obtuse"] == 0
     c = ninety.check(V, F, V2, F2)
@@ -101,6 +113,7 @@ def test_options_and_errors():
         raise RuntimeError("stop here")
 
     raises(lambda: ninety.remesh(Vf, Ff, threads=1, progress=boom), RuntimeError, "stop here")
+    raises(lambda: ninety.remesh(Vf, Ff, threads=1, within_pass=boom), RuntimeError, "stop here")
 
 
 def test_files_and_svg():
