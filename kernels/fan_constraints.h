@@ -85,11 +85,12 @@ class FanConstraints {
   bool may_hold_apex(const SampleDomain& domain) const;
   bool can_rule_out() const { return allowed_obtuse() <= 0 && bounds_.max_angle <= 90.0; }
   // True when the slabs and fold wedges of all ring edges (the convex
-  // conditions may_hold_apex clips by) have no point in common anywhere
-  // within `reach` of the ring's centre, by a margin far above rounding:
-  // then may_hold_apex is false for every domain within that reach, and the
-  // void is hopeless before the surface is even queried. A small linear
-  // program, no domain needed; false says nothing. See fan_slab_clip.cpp.
+  // conditions may_hold_apex clips by) have no point in common anywhere in
+  // the cube of half-size `reach` about the ring's centre, by a margin far
+  // above rounding: then may_hold_apex is false for every domain inside that
+  // cube, and the void is hopeless before the surface is even queried. A
+  // small linear program (halfspace_program.h), no domain needed; false
+  // says nothing. See fan_slab_clip.cpp.
   bool convex_conditions_disjoint(double reach) const;
 
   Vec3 center() const { return center_; }  // centroid of the ring

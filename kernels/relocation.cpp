@@ -97,7 +97,8 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
     for (int32_t w : region.ring) star.push_back(position(mesh, w));
     if (HopelessStarMemo::known(v, star, ctx.bounds.cos_fold)) return false;
     // Most hopeless stars are told by their ring alone, without the surface
-    // (every surface point is within the bounding box's diagonal of it).
+    // (the ring lies on it, so every surface point is within the bounding
+    // box's diagonal of the ring's centre in each coordinate).
     if (fan.convex_conditions_disjoint(ctx.surface.bbox_diagonal() + fan.radius())) {
       HopelessStarMemo::remember(v, star, ctx.bounds.cos_fold);
       return false;
