@@ -35,6 +35,9 @@ bool solve_in_plane(const std::vector<HalfPlane>& planes, std::size_t n, double 
     // The point moves to h's line, x = x0 + lambda w, within what the
     // square and the earlier half-planes leave of it.
     const double nn = h.a * h.a + h.b * h.b, len = std::sqrt(nn);
+    // A plane parallel to this one but for underflow, held to within the
+    // slack: count it as held (the answer errs towards "met").
+    if (!(nn > 0)) continue;
     const double ws = -h.b / len, wt = h.a / len;
     const double x0s = -h.c * h.a / nn, x0t = -h.c * h.b / nn;
     double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
