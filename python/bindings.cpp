@@ -119,6 +119,21 @@ py::dict stats_dict(const ninety::Stats& s) {
   return d;
 }
 
+// Calls a Python callback with the dict `make` builds, holding the GIL. After
+// a Python error nothing more is called; the error stays set, to be raised
+// once the engine has returned.
+template <class MakeDict>
+void call_python(const py::object& callback, bool& python_error, const MakeDict& make) {
+  py::gil_scoped_acquire gil;
+  if (python_error) return;
+  try {
+    callback(make());
+  } catch (py::error_already_set& e) {
+    e.restore();
+    python_error = true;
+  }
+}
+
 py::tuple remesh(const py::handle& V, const py::handle& F, double max_angle, py::object min_angle, std::uint64_t seed,
                  int max_passes, double time_limit, int threads, int darts, const std::string& schedule,
                  int relax_after, int failures_per_effort, py::object progress, py::object within_pass) {
@@ -143,9 +158,7 @@ py::tuple remesh(const py::handle& V, const py::handle& F, double max_angle, py:
   bool python_error = false;
   if (!progress.is_none())
     options.on_pass = [&](const ninety::PassInfo& pass) {
-      py::gil_scoped_acquire gil;
-      if (python_error) return;
-      try {
+      call_python(progress, python_error, [&] {
         py::dict d;
         d["operator_pass"] = pass.operator_pass;
         d["operator"] = pass.op;
@@ -153,18 +166,13 @@ py::tuple remesh(const py::handle& V, const py::handle& F, double max_angle, py:
         d["obtuse_after"] = pass.obtuse_after;
         d["attempts"] = pass.attempts;
         d["successes"] = pass.successes;
-        progress(d);
-      } catch (py::error_already_set& e) {
-        e.restore();
-        python_error = true;
-      }
+        return d;
+      });
     };
   // Within a pass (a huge mesh's first one takes minutes): where it is.
   if (!within_pass.is_none())
     options.on_progress = [&](const ninety::ProgressInfo& info) {
-      py::gil_scoped_acquire gil;
-      if (python_error) return;
-      try {
+      call_python(within_pass, python_error, [&] {
         py::dict d;
         d["operator_pass"] = info.operator_pass;
         d["operator"] = info.op;
@@ -172,11 +180,8 @@ py::tuple remesh(const py::handle& V, const py::handle& F, double max_angle, py:
         d["attempts"] = info.attempts;
         d["successes"] = info.successes;
         d["waiting"] = info.waiting;
-        within_pass(d);
-      } catch (py::error_already_set& e) {
-        e.restore();
-        python_error = true;
-      }
+        return d;
+      });
     };
   options.should_stop = [&]() {
     py::gil_scoped_acquire gil;
