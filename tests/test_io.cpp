@@ -207,6 +207,51 @@ TEST_CASE("io: PLY ascii with extra properties and elements", "[io]") {
   CHECK(std::vector<int32_t>(m.faces.end() - 3, m.faces.end()) == std::vector<int32_t>{3, 2, 1});
 }
 
+TEST_CASE("io: PLY binary triangles read by the fast loop give what the general reader gives", "[io]") {
+  // The same random-ish mesh twice: in the common layout (vertex scalars,
+  // then faces with one index list: the fast loop) and with a face flag
+  // before the list (only the general reader takes that).
+  for (const bool big : {false, true})
+    for (const bool doubles : {false, true})
+      for (const bool quad : {false, true}) {
+        auto file = [&](bool with_flags) {
+          std::string data = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+                             " 1.0\nelement vertex 5\n";
+          for (const char* p : {"x", "nx", "y", "z"})
+            data += std::string("property ") + (doubles || p[0] == 'n' ? "double " : "float ") + p + "\n";
+          data += "property uchar red\nelement face 3\n";
+          if (with_flags) data += "property uchar flags\n";
+          data += "property list uchar uint vertex_indices\nend_header\n";
+          for (int v = 0; v < 5; ++v) {
+            const double c[3] = {0.1 * v + 1.0 / 3.0, v * v - 2.5, std::sqrt(2.0 + v)};
+            for (int k = 0; k < 4; ++k) {
+              const double value = k == 1 ? -1.0 : c[k == 0 ? 0 : k - 1];
+              if (doubles || k == 1)
+                put(data, value, big);
+              else
+                put(data, static_cast<float>(value), big);
+            }
+            put<uint8_t>(data, 7, big);
+          }
+          const std::vector<std::vector<uint32_t>> faces = {{0, 1, 2}, {2, 1, 3}, quad ? std::vector<uint32_t>{1, 4, 3, 2} : std::vector<uint32_t>{1, 4, 3}};
+          for (const auto& f : faces) {
+            if (with_flags) put<uint8_t>(data, 1, big);
+            put<uint8_t>(data, static_cast<uint8_t>(f.size()), big);
+            for (uint32_t i : f) put(data, i, big);
+          }
+          return data;
+        };
+        const FlatMesh fast = ply(file(false)), general = ply(file(true));
+        CHECK(same_bits(fast.x, general.x));
+        CHECK(same_bits(fast.y, general.y));
+        CHECK(same_bits(fast.z, general.z));
+        CHECK(fast.faces == general.faces);
+        CHECK(fast.num_vertices() == 5);
+        CHECK(fast.num_faces() == (quad ? 4u : 3u));
+        CHECK(fast.x[1] == (doubles ? 0.1 + 1.0 / 3.0 : static_cast<double>(static_cast<float>(0.1 + 1.0 / 3.0))));
+      }
+}
+
 TEST_CASE("io: PLY binary little and big endian, mixed scalar types", "[io]") {
   for (const bool big : {false, true}) {
     SECTION(big ? "big endian" : "little endian") {

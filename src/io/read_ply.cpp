@@ -401,6 +401,97 @@ void read_body(Reader& reader, const Header& header, std::size_t body_size, cons
   }
 }
 
+// The layout nearly every binary PLY has (ours among them), read without a
+// per-value dispatch: a vertex element of scalars with float or double x, y,
+// z, then a face element whose only property is a list of int or uint
+// indices, every face a triangle. It was most of the reading time of a 1M
+// triangle file (a generic read and conversion per value). Returns false,
+// having read nothing into `mesh`, for any other layout and for any
+// element the loop cannot take as it is (a polygon, an index out of range
+// or repeated, a coordinate NaN or infinite, a file that ends early): the
+// general reader then reads the body and says what is wrong, if anything.
+bool read_triangle_body_fast(const char* body, const char* end, const Header& header, bool swap,
+                             FlatMesh& mesh, std::vector<int32_t>* face_lines) {
+  if (header.elements.size() != 2) return false;
+  const Element& vertices = header.elements[0];
+  const Element& faces = header.elements[1];
+  if (vertices.name != "vertex" || faces.name != "face" || vertices.count > INT32_MAX) return false;
+  std::size_t stride = 0, offset[3] = {0, 0, 0};
+  Scalar type[3] = {Scalar::float32, Scalar::float32, Scalar::float32};
+  int seen[3] = {0, 0, 0};
+  for (const Property& p : vertices.properties) {
+    if (p.is_list) return false;
+    const int a = p.name == "x" ? 0 : p.name == "y" ? 1 : p.name == "z" ? 2 : -1;
+    if (a >= 0) {
+      if (p.type != Scalar::float32 && p.type != Scalar::float64) return false;
+      offset[a] = stride;
+      type[a] = p.type;
+      ++seen[a];
+    }
+    stride += scalar_size(p.type);
+  }
+  if (seen[0] != 1 || seen[1] != 1 || seen[2] != 1) return false;
+  if (faces.properties.size() != 1) return false;
+  const Property& list = faces.properties[0];
+  if (!list.is_list || (list.name != "vertex_indices" && list.name != "vertex_index") ||
+      (list.count_type != Scalar::uint8 && list.count_type != Scalar::int8) ||
+      (list.type != Scalar::int32 && list.type != Scalar::uint32))
+    return false;
+  const auto nv = static_cast<std::size_t>(vertices.count), nf = static_cast<std::size_t>(faces.count);
+  constexpr std::size_t kFaceBytes = 1 + 3 * 4;
+  const auto available = static_cast<std::size_t>(end - body);
+  if (nv > available / std::max<std::size_t>(stride, 1) || nf > (available - nv * stride) / kFaceBytes) return false;
+
+  auto copy_bytes = [swap](const char* at, std::size_t n, unsigned char* bytes) {
+    std::memcpy(bytes, at, n);
+    if (swap)
+      for (std::size_t i = 0; i < n / 2; ++i) std::swap(bytes[i], bytes[n - 1 - i]);
+  };
+  auto coordinate = [&](const char* at, Scalar t) {
+    unsigned char bytes[8];
+    if (t == Scalar::float64) {
+      copy_bytes(at, 8, bytes);
+      double d;
+      std::memcpy(&d, bytes, 8);
+      return d;
+    }
+    copy_bytes(at, 4, bytes);
+    float f;
+    std::memcpy(&f, bytes, 4);
+    return static_cast<double>(f);
+  };
+  FlatMesh out;
+  out.x.resize(nv);
+  out.y.resize(nv);
+  out.z.resize(nv);
+  const char* p = body;
+  for (std::size_t v = 0; v < nv; ++v, p += stride) {
+    const double c[3] = {coordinate(p + offset[0], type[0]), coordinate(p + offset[1], type[1]),
+                         coordinate(p + offset[2], type[2])};
+    if (!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2])) return false;
+    out.x[v] = c[0];
+    out.y[v] = c[1];
+    out.z[v] = c[2];
+  }
+  out.faces.resize(3 * nf);
+  for (std::size_t f = 0; f < nf; ++f, p += kFaceBytes) {
+    if (static_cast<unsigned char>(p[0]) != 3) return false;
+    uint32_t index[3];
+    for (int k = 0; k < 3; ++k) {
+      unsigned char bytes[4];
+      copy_bytes(p + 1 + 4 * k, 4, bytes);
+      std::memcpy(&index[k], bytes, 4);
+      // An int32 index below zero reads as a uint32 above INT32_MAX: out of range either way.
+      if (index[k] >= nv) return false;
+      out.faces[3 * f + k] = static_cast<int32_t>(index[k]);
+    }
+    if (index[0] == index[1] || index[0] == index[2] || index[1] == index[2]) return false;
+  }
+  mesh = std::move(out);
+  if (face_lines) face_lines->assign(nf, 0);  // no lines in a binary body, as record_face_lines
+  return true;
+}
+
 bool host_is_little_endian() {
   const uint16_t probe = 1;
   unsigned char first;
@@ -422,8 +513,11 @@ FlatMesh read_ply_buffer(const char* data, std::size_t size, const std::string& 
     read_body(reader, header, static_cast<std::size_t>(end - body), path, mesh, face_lines);
   } else {
     const bool file_little = header.encoding == Encoding::little_endian;
-    BinaryReader reader(body, end, file_little != host_is_little_endian());
-    read_body(reader, header, static_cast<std::size_t>(end - body), path, mesh, face_lines);
+    const bool swap = file_little != host_is_little_endian();
+    if (!read_triangle_body_fast(body, end, header, swap, mesh, face_lines)) {
+      BinaryReader reader(body, end, swap);
+      read_body(reader, header, static_cast<std::size_t>(end - body), path, mesh, face_lines);
+    }
   }
   if (mesh.num_faces() == 0) throw_in_file(path, "no faces: the mesh is empty");
   return mesh;
