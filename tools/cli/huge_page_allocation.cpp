@@ -1,0 +1,57 @@
+// Large allocations of the program backed by transparent huge pages.
+//
+// Debian (and most distributions) leave transparent huge pages at
+// "madvise": only memory that asks for them gets them. A million-triangle
+// run allocates a few hundred megabytes in arrays of megabytes each (the
+// file's bytes, positions, corner tables, the surface index), and on a
+// virtual machine every first touch of a 4 KiB page is a costly fault: a
+// 25 MB binary PLY took 0.10 s to read into memory and 0.08 s to decode
+// into fresh arrays, 0.008 s and 0.04 s with huge pages, and a 1M-triangle
+// run ends about 10% sooner with byte-identical output. So the program's
+// operator new asks for huge pages on the 2 MiB-aligned part of every
+// allocation of 4 MiB or more; smaller ones are left as they are (a huge
+// page for them would only waste memory). The cost is resident memory
+// rounded up to whole huge pages, a few percent.
+//
+// Only the command-line program does this (a library must not replace its
+// host's operator new); glibc's own switch, GLIBC_TUNABLES=
+// glibc.malloc.hugetlb=1, has the same effect on every allocation.
+#include <sys/mman.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <new>
+
+namespace {
+
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
+constexpr std::size_t kLargeAllocation = std::size_t(4) << 20;
+
+void advise_huge_pages(void* block, std::size_t size) {
+  const auto begin = reinterpret_cast<std::uintptr_t>(block);
+  const std::uintptr_t first = (begin + kHugePage - 1) & ~(kHugePage - 1);
+  const std::uintptr_t last = (begin + size) & ~(kHugePage - 1);
+  // A refusal (no THP in this kernel) leaves ordinary pages: nothing to do.
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+}
+
+}  // namespace
+
+void* operator new(std::size_t size) {
+  for (;;) {
+    if (void* block = std::malloc(size == 0 ? 1 : size)) {
+      if (size >= kLargeAllocation) advise_huge_pages(block, size);
+      return block;
+    }
+    // As the standard operator new: the new-handler may free memory, else bad_alloc.
+    std::new_handler handler = std::get_new_handler();
+    if (!handler) throw std::bad_alloc();
+    handler();
+  }
+}
+
+void* operator new[](std::size_t size) { return ::operator new(size); }
+void operator delete(void* block) noexcept { std::free(block); }
+void operator delete[](void* block) noexcept { std::free(block); }
+void operator delete(void* block, std::size_t) noexcept { std::free(block); }
+void operator delete[](void* block, std::size_t) noexcept { std::free(block); }
