@@ -12,6 +12,8 @@
 
 #include "engine/remesher.h"
 #include "engine/schedule.h"
+#include "generate/implicit_shapes.h"
+#include "kernels/fan_constraints.h"
 #include "io/read_mesh.h"
 #include "ninety/eigen.h"
 #include "ninety/ninety.h"
@@ -111,6 +113,45 @@ TEST_CASE("api: remesh on flat arrays makes the bundled femur non-obtuse within 
   CHECK(same.V == V);
   CHECK(same.F == F);
   CHECK(r2.out.obtuse == r.out.obtuse);
+}
+
+TEST_CASE("api: the report's angle extremes are exactly those of every corner, in and out", "[api]") {
+  // The report skips the angles of triangles that cannot hold an extreme
+  // (their cosines are far from the extremes'); the result must be exactly
+  // the extremes of every corner's angle. A marching-cubes sphere has
+  // angles below a degree and above 160.
+  auto extremes = [](const ninety::FlatMesh& m) {
+    double lo = 180, hi = 0;
+    for (std::size_t f = 0; f < m.num_faces(); ++f) {
+      ninety::Vec3 p[3];
+      for (int k = 0; k < 3; ++k) {
+        const auto v = static_cast<std::size_t>(m.faces[3 * f + k]);
+        p[k] = {m.x[v], m.y[v], m.z[v]};
+      }
+      double a[3];
+      ninety::triangle_angles(p[0], p[1], p[2], a);
+      lo = std::min({lo, a[0], a[1], a[2]});
+      hi = std::max({hi, a[0], a[1], a[2]});
+    }
+    return std::make_pair(lo, hi);
+  };
+  const ninety::FlatMesh sphere = ninety::generate::isosurface(ninety::generate::Shape::Sphere, 24, 3);
+  REQUIRE(extremes(sphere).first < 1.0);
+  REQUIRE(extremes(sphere).second > 160.0);
+  for (const auto& mesh : {sphere, ninety::read_mesh(ninety::test::bundled("dr_femur.obj"))}) {
+    ninety::RemeshOptions options;
+    options.threads = 1;
+    options.quiet = true;
+    options.max_passes = 1;
+    ninety::Remesher remesher(mesh, options);
+    ninety::FixedSchedule schedule;
+    const ninety::RemeshReport report = remesher.run(schedule);
+    const auto in = extremes(mesh), out = extremes(remesher.result());
+    CHECK(report.in.min_angle == in.first);
+    CHECK(report.in.max_angle == in.second);
+    CHECK(report.out.min_angle == out.first);
+    CHECK(report.out.max_angle == out.second);
+  }
 }
 
 TEST_CASE("api: remesh gives exactly what the engine gives for the same options", "[api]") {

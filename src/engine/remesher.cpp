@@ -85,14 +85,31 @@ QualitySummary summarize(const CornerMesh& mesh, double max_angle) {
     QualitySummary part;
     part.min_angle = 180;
     part.max_angle = 0;
+    // The angles (atan2, as everywhere they are reported) only of triangles
+    // that may hold a new extreme: a cosine within kSlack of the extremes'
+    // cosines, a slack far above the rounding of either. The atan2s were
+    // most of the time of this loop, twice per run; the result is the same.
+    constexpr double kSlack = 1e-9, kDegree = 3.14159265358979323846 / 180.0;
+    double cos_min_angle = -1.0, cos_max_angle = 1.0;  // of part.min_angle, part.max_angle
     for (int32_t t = first; t < last; ++t) {
       if (!mesh.face_alive(t)) continue;
       Vec3 a = corner_position(mesh, 3 * t), p = corner_position(mesh, 3 * t + 1), c = corner_position(mesh, 3 * t + 2);
+      if (is_bad_triangle(a, p, c, cos_max)) ++part.obtuse;
+      const Vec3 corner[3] = {a, p, c};
+      bool may_be_extreme = false;
+      for (int k = 0; k < 3 && !may_be_extreme; ++k) {
+        const Vec3 u = corner[(k + 1) % 3] - corner[k], v = corner[(k + 2) % 3] - corner[k];
+        const double cosine = dot(u, v) / std::sqrt(norm2(u) * norm2(v));
+        // NaN (a zero-length side) is a candidate too: atan2 decides it.
+        may_be_extreme = !(cosine < cos_min_angle - kSlack && cosine > cos_max_angle + kSlack);
+      }
+      if (!may_be_extreme) continue;
       double ang[3];
       triangle_angles(a, p, c, ang);
       part.min_angle = std::min({part.min_angle, ang[0], ang[1], ang[2]});
       part.max_angle = std::max({part.max_angle, ang[0], ang[1], ang[2]});
-      if (is_bad_triangle(a, p, c, cos_max)) ++part.obtuse;
+      cos_min_angle = std::cos(part.min_angle * kDegree);
+      cos_max_angle = std::cos(part.max_angle * kDegree);
     }
     return part;
   });

@@ -55,6 +55,10 @@ CornerMesh CornerMesh::from_flat(const FlatMesh& mesh) {
 FlatMesh CornerMesh::to_flat() const {
   FlatMesh out;
   std::vector<int32_t> new_index(x.size(), -1);
+  const auto live = static_cast<std::size_t>(live_vertices());
+  out.x.reserve(live);
+  out.y.reserve(live);
+  out.z.reserve(live);
   for (int32_t v = 0; v < vertex_slots(); ++v) {
     if (!vertex_alive(v)) continue;
     new_index[v] = static_cast<int32_t>(out.x.size());
