@@ -6,7 +6,7 @@
 // file's bytes, positions, corner tables, the surface index), and on a
 // virtual machine every first touch of a 4 KiB page is a costly fault: a
 // 25 MB binary PLY took 0.10 s to read into memory and 0.08 s to decode
-// into fresh arrays, 0.008 s and 0.04 s with huge pages, and a 1M-triangle
+// into fresh arrays, 0.008 s and 0.04-0.07 s with huge pages, and a 1M-triangle
 // run ends about 10% sooner with byte-identical output. So the program's
 // operator new asks for huge pages on the 2 MiB-aligned part of every
 // allocation of 4 MiB or more; smaller ones are left as they are (a huge
@@ -15,13 +15,27 @@
 //
 // Only the command-line program does this (a library must not replace its
 // host's operator new); glibc's own switch, GLIBC_TUNABLES=
-// glibc.malloc.hugetlb=1, has the same effect on every allocation.
+// glibc.malloc.hugetlb=1, has the same effect on every allocation. The
+// nothrow forms need no replacement: libstdc++'s call these.
 #include <sys/mman.h>
 
 #include <cstdint>
 #include <cstdlib>
 #include <new>
 
+// Under AddressSanitizer and ThreadSanitizer the sanitizer's allocator
+// stands behind every form of new and delete and checks that they pair up;
+// replacing some of the forms would make it see a mismatch (a nothrow new
+// of its own freed by our delete), so those builds keep it.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define NINETY_SANITIZED_ALLOCATOR 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define NINETY_SANITIZED_ALLOCATOR 1
+#endif
+#endif
+
+#ifndef NINETY_SANITIZED_ALLOCATOR
 namespace {
 
 constexpr std::size_t kHugePage = std::size_t(2) << 20;
@@ -55,3 +69,4 @@ void operator delete(void* block) noexcept { std::free(block); }
 void operator delete[](void* block) noexcept { std::free(block); }
 void operator delete(void* block, std::size_t) noexcept { std::free(block); }
 void operator delete[](void* block, std::size_t) noexcept { std::free(block); }
+#endif  // NINETY_SANITIZED_ALLOCATOR
