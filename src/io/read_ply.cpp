@@ -476,16 +476,17 @@ bool read_triangle_body_fast(const char* body, const char* end, const Header& he
   out.faces.resize(3 * nf);
   for (std::size_t f = 0; f < nf; ++f, p += kFaceBytes) {
     if (static_cast<unsigned char>(p[0]) != 3) return false;
-    uint32_t index[3];
+    int32_t* corners = &out.faces[3 * f];
     for (int k = 0; k < 3; ++k) {
       unsigned char bytes[4];
       copy_bytes(p + 1 + 4 * k, 4, bytes);
-      std::memcpy(&index[k], bytes, 4);
+      uint32_t index;
+      std::memcpy(&index, bytes, 4);
       // An int32 index below zero reads as a uint32 above INT32_MAX: out of range either way.
-      if (index[k] >= nv) return false;
-      out.faces[3 * f + k] = static_cast<int32_t>(index[k]);
+      if (index >= nv) return false;
+      corners[k] = static_cast<int32_t>(index);
     }
-    if (index[0] == index[1] || index[0] == index[2] || index[1] == index[2]) return false;
+    if (first_repeated_corner(corners, 3) != 3) return false;
   }
   mesh = std::move(out);
   if (face_lines) face_lines->assign(nf, 0);  // no lines in a binary body, as record_face_lines
