@@ -79,6 +79,14 @@ if(NINETY_BUILD_BENCH)
     target_link_libraries(ninety_bench PRIVATE ninety_engine ninety_generate)
     target_compile_options(ninety_bench PRIVATE ${NINETY_WARNINGS})
   endif()
+  # Kernel timings on fixed inputs (bench/kernels/): steadier than whole runs.
+  file(GLOB NINETY_KERNEL_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/kernels/*.cpp)
+  if(NINETY_KERNEL_BENCH_SOURCES)
+    add_executable(ninety_kernel_bench ${NINETY_KERNEL_BENCH_SOURCES})
+    target_link_libraries(ninety_kernel_bench PRIVATE ninety_engine ninety_generate)
+    target_compile_options(ninety_kernel_bench PRIVATE ${NINETY_WARNINGS})
+    target_compile_definitions(ninety_kernel_bench PRIVATE NINETY_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  endif()
 endif()
 
 # ---------------------------------------------------------------------------
