@@ -14,11 +14,11 @@ double piece_measure(const SampleDomain& d, std::size_t i) {
   return 0.5 * norm(cross(p[1] - p[0], p[2] - p[0]));
 }
 
-Vec3 point_in_piece(const SampleDomain& d, std::size_t i, RandomStream& rng) {
+// (u, v) uniform in the unit square; only u for a segment.
+Vec3 point_in_piece(const SampleDomain& d, std::size_t i, double u, double v) {
   const Vec3* p = &d.points[i * static_cast<std::size_t>(d.arity)];
-  if (d.arity == 2) return p[0] + rng.uniform() * (p[1] - p[0]);
+  if (d.arity == 2) return p[0] + u * (p[1] - p[0]);
   // Uniform on the triangle: fold the unit square.
-  double u = rng.uniform(), v = rng.uniform();
   if (u + v > 1) {
     u = 1 - u;
     v = 1 - v;
@@ -29,6 +29,29 @@ Vec3 point_in_piece(const SampleDomain& d, std::size_t i, RandomStream& rng) {
 Vec3 mid(Vec3 a, Vec3 b) { return 0.5 * (a + b); }
 
 }  // namespace
+
+void pieces_at_or_below4(const std::vector<double>& cumulative, const double* r, std::size_t stride, std::size_t out[4]) {
+  const std::size_t n = cumulative.size();
+  const double* data = cumulative.data();
+  if (n == 0) {
+    for (int j = 0; j < 4; ++j) out[j] = 0;
+    return;
+  }
+  const double r0 = r[0], r1 = r[stride], r2 = r[2 * stride], r3 = r[3 * stride];
+  const double *b0 = data, *b1 = data, *b2 = data, *b3 = data;
+  for (std::size_t len = n; len > 1;) {
+    const std::size_t half = len / 2;
+    b0 = b0[half] <= r0 ? b0 + half : b0;
+    b1 = b1[half] <= r1 ? b1 + half : b1;
+    b2 = b2[half] <= r2 ? b2 + half : b2;
+    b3 = b3[half] <= r3 ? b3 + half : b3;
+    len -= half;
+  }
+  out[0] = static_cast<std::size_t>(b0 - data) + (*b0 <= r0 ? 1 : 0);
+  out[1] = static_cast<std::size_t>(b1 - data) + (*b1 <= r1 ? 1 : 0);
+  out[2] = static_cast<std::size_t>(b2 - data) + (*b2 <= r2 ? 1 : 0);
+  out[3] = static_cast<std::size_t>(b3 - data) + (*b3 <= r3 ? 1 : 0);
+}
 
 std::size_t pieces_at_or_below(const std::vector<double>& cumulative, double r) {
   // std::upper_bound without its unpredictable branch (a conditional move
@@ -70,6 +93,8 @@ SampleResult throw_darts(const SampleDomain& domain, const std::vector<Vec3>& se
   thread_local SampleDomain refined, children, kept;
   thread_local std::vector<double> cumulative;
   thread_local std::vector<Vec3> darts;
+  thread_local std::vector<double> draws;  // per dart: measure, then the piece's one or two coordinates
+  thread_local std::vector<std::size_t> piece;
   double total = 0;
   bool measured = false;
   for (int level = 0; level <= options.levels && current->size() > 0; ++level) {
@@ -81,15 +106,29 @@ SampleResult throw_darts(const SampleDomain& domain, const std::vector<Vec3>& se
       measured = true;
     }
     if (!(total > 0)) break;
-    // The level's darts first, then their scores: the searches are then
-    // independent of each other and overlap (one search is a chain of
-    // dependent loads), and the stream is drawn in the same order.
-    darts.resize(static_cast<std::size_t>(options.darts));
-    for (Vec3& dart : darts) {
-      const double r = rng.uniform() * total;
-      const std::size_t i = std::min(pieces_at_or_below(cumulative, r), pool.size() - 1);
-      dart = point_in_piece(pool, i, rng);
+    // The level's darts first, then their scores, and the darts in three
+    // phases: the stream's numbers (in the order one dart at a time draws
+    // them), the piece searches, four in lock step (one search is a chain
+    // of dependent loads; four chains overlap), then the points. A pull at
+    // the top effort throws ~600 darts on one pool: 1.12-1.20x per call
+    // (ninety_kernel_bench), the same darts.
+    const std::size_t count = static_cast<std::size_t>(options.darts);
+    darts.resize(count);
+    draws.resize(3 * count);
+    piece.resize(count);
+    for (std::size_t d = 0; d < count; ++d) {
+      draws[3 * d] = rng.uniform() * total;
+      draws[3 * d + 1] = rng.uniform();
+      draws[3 * d + 2] = pool.arity == 3 ? rng.uniform() : 0.0;
     }
+    std::size_t d = 0;
+    for (; d + 4 <= count; d += 4) {
+      std::size_t found[4];
+      pieces_at_or_below4(cumulative, &draws[3 * d], 3, found);
+      for (int j = 0; j < 4; ++j) piece[d + j] = std::min(found[j], pool.size() - 1);
+    }
+    for (; d < count; ++d) piece[d] = std::min(pieces_at_or_below(cumulative, draws[3 * d]), pool.size() - 1);
+    for (d = 0; d < count; ++d) darts[d] = point_in_piece(pool, piece[d], draws[3 * d + 1], draws[3 * d + 2]);
     for (const Vec3& dart : darts) consider(dart);
     if (successes >= options.successes || level == options.levels) break;
     // Without an exclusion test, splitting would not change where darts land.

@@ -41,6 +41,8 @@ using PruneFunction = std::function<bool(Vec3, Vec3, Vec3)>;   // true: piece wh
 // How many entries of a nondecreasing array are <= r (std::upper_bound's
 // index), without branches: the piece a dart at cumulative measure r lands in.
 std::size_t pieces_at_or_below(const std::vector<double>& cumulative, double r);
+// The same for r[0], r[stride], r[2 * stride], r[3 * stride], in lock step.
+void pieces_at_or_below4(const std::vector<double>& cumulative, const double* r, std::size_t stride, std::size_t out[4]);
 
 // `seeds` are deterministic candidates (e.g. the ring centroid projected on
 // the surface) tried before any dart.
