@@ -83,7 +83,9 @@ bool FanConstraints::obtuse_by_sign(Vec3 p, int32_t allowed) const {
   for (int32_t i = 0; i < m_; ++i) {
     const RingEdge& g = edges_[i];
     const Vec3 u = g.a - p, w = g.b - p;
-    if ((dot(u, w) < 0 || dot(g.e, u) > 0 || dot(g.e, w) < 0) && ++obtuse > allowed) return true;
+    // All three signs, or'ed without branches: which of them fails is a coin toss.
+    obtuse += static_cast<int32_t>((dot(u, w) < 0) | (dot(g.e, u) > 0) | (dot(g.e, w) < 0));
+    if (obtuse > allowed) return true;
   }
   return false;
 }
