@@ -351,7 +351,7 @@ TEST_CASE("predicates: valence counts the triangles at a vertex, capped on reque
   }
 }
 
-TEST_CASE("predicates: the dart sampler's piece search is std::upper_bound", "[predicates]") {
+TEST_CASE("predicates: the dart sampler's piece searches are std::upper_bound", "[predicates]") {
   RandomStream rng(7, 1, 2, 3);
   for (int n = 0; n <= 40; ++n) {
     // Nondecreasing, with runs of equal values (zero-measure pieces).
@@ -365,6 +365,16 @@ TEST_CASE("predicates: the dart sampler's piece search is std::upper_bound", "[p
       INFO("n = " << n << ", r = " << r);
       const auto expected = static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), r) - cumulative.begin());
       CHECK(pieces_at_or_below(cumulative, r) == expected);
+    }
+    // Four at a time, as the sampler searches a level's darts: each the same.
+    while (probes.size() % 4 != 0) probes.push_back(0.5 * total);
+    for (std::size_t k = 0; k < probes.size(); k += 4) {
+      std::size_t found[4];
+      pieces_at_or_below4(cumulative, &probes[k], 1, found);
+      for (std::size_t j = 0; j < 4; ++j) {
+        INFO("n = " << n << ", r = " << probes[k + j] << " (lane " << j << ")");
+        CHECK(found[j] == pieces_at_or_below(cumulative, probes[k + j]));
+      }
     }
   }
 }
