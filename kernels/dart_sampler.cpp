@@ -30,42 +30,40 @@ Vec3 mid(Vec3 a, Vec3 b) { return 0.5 * (a + b); }
 
 }  // namespace
 
-void pieces_at_or_below4(const std::vector<double>& cumulative, const double* r, std::size_t stride, std::size_t out[4]) {
+// std::upper_bound without its unpredictable branch (a conditional move per
+// halving): darts land at random, so every branch was a coin toss, and the
+// search was a third of a dart's cost. `Lanes` searches in lock step: one
+// search is a chain of dependent loads, and independent chains overlap.
+template <int Lanes>
+void search_in_lanes(const std::vector<double>& cumulative, const double* r, std::size_t stride, std::size_t* out) {
   const std::size_t n = cumulative.size();
-  const double* data = cumulative.data();
   if (n == 0) {
-    for (int j = 0; j < 4; ++j) out[j] = 0;
+    for (int j = 0; j < Lanes; ++j) out[j] = 0;
     return;
   }
-  const double r0 = r[0], r1 = r[stride], r2 = r[2 * stride], r3 = r[3 * stride];
-  const double *b0 = data, *b1 = data, *b2 = data, *b3 = data;
+  const double* data = cumulative.data();
+  double key[Lanes];
+  const double* base[Lanes];
+  for (int j = 0; j < Lanes; ++j) {
+    key[j] = r[static_cast<std::size_t>(j) * stride];
+    base[j] = data;
+  }
   for (std::size_t len = n; len > 1;) {
     const std::size_t half = len / 2;
-    b0 = b0[half] <= r0 ? b0 + half : b0;
-    b1 = b1[half] <= r1 ? b1 + half : b1;
-    b2 = b2[half] <= r2 ? b2 + half : b2;
-    b3 = b3[half] <= r3 ? b3 + half : b3;
+    for (int j = 0; j < Lanes; ++j) base[j] = base[j][half] <= key[j] ? base[j] + half : base[j];
     len -= half;
   }
-  out[0] = static_cast<std::size_t>(b0 - data) + (*b0 <= r0 ? 1 : 0);
-  out[1] = static_cast<std::size_t>(b1 - data) + (*b1 <= r1 ? 1 : 0);
-  out[2] = static_cast<std::size_t>(b2 - data) + (*b2 <= r2 ? 1 : 0);
-  out[3] = static_cast<std::size_t>(b3 - data) + (*b3 <= r3 ? 1 : 0);
+  for (int j = 0; j < Lanes; ++j) out[j] = static_cast<std::size_t>(base[j] - data) + (*base[j] <= key[j] ? 1 : 0);
+}
+
+void pieces_at_or_below4(const std::vector<double>& cumulative, const double* r, std::size_t stride, std::size_t out[4]) {
+  search_in_lanes<4>(cumulative, r, stride, out);
 }
 
 std::size_t pieces_at_or_below(const std::vector<double>& cumulative, double r) {
-  // std::upper_bound without its unpredictable branch (a conditional move
-  // per halving): darts land at random, so every branch was a coin toss,
-  // and the search was a third of a dart's cost.
-  const std::size_t n = cumulative.size();
-  if (n == 0) return 0;
-  const double* base = cumulative.data();
-  for (std::size_t len = n; len > 1;) {
-    const std::size_t half = len / 2;
-    base = base[half] <= r ? base + half : base;
-    len -= half;
-  }
-  return static_cast<std::size_t>(base - cumulative.data()) + (*base <= r ? 1 : 0);
+  std::size_t out;
+  search_in_lanes<1>(cumulative, &r, 1, &out);
+  return out;
 }
 
 SampleResult throw_darts(const SampleDomain& domain, const std::vector<Vec3>& seeds, const SamplerOptions& options,
