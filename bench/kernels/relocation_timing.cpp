@@ -196,22 +196,9 @@ int main(int argc, char** argv) {
       return 2;
     }
 
-  std::vector<Input> inputs;
-  try {
-    FlatMesh femur = read_mesh(data + "/fd_femur.obj");
-    FlatMesh subdivided = generate::subdivide_midpoint(femur, 2);
-    generate::jitter_vertices(subdivided, 0.05, 1);
-    inputs.push_back({"femur_subdivided_jittered", std::move(subdivided)});
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
-    return 1;
-  }
-  inputs.push_back({"mc_sphere_30k", generate::shape_by_triangle_count(generate::Shape::Sphere, 30000, 1)});
-
-  std::vector<std::unique_ptr<Prepared>> prepared;
-  for (const Input& in : inputs) prepared.push_back(prepare(in));
+  // The entries, by input and mode; a repetition fills them in this order.
+  const char* const input_names[] = {"femur_subdivided_jittered", "mc_sphere_30k"};
   const Mode modes[] = {Mode::Strict, Mode::Improving, Mode::Pull};
-
   struct Entry {
     std::string input, mode;
     Tally first;
@@ -219,14 +206,29 @@ int main(int argc, char** argv) {
     int64_t baseline_darts = -1;
   };
   std::vector<Entry> entries;
-  for (const auto& p : prepared)
-    for (Mode m : modes) entries.push_back({p->name, mode_name(m), {}, {}, {}, -1});
+  for (const char* name : input_names)
+    for (Mode m : modes) entries.push_back({name, mode_name(m), {}, {}, {}, -1});
 
-  // One untimed repetition first: the first calls otherwise pay for the
-  // caches and pages the preparation left cold.
-  for (const auto& p : prepared)
-    for (Mode m : modes) time_calls(*p, m);
   if (baseline.empty()) {
+    // Timed here. (With a baseline, the children time; this process only
+    // starts them, so it neither builds the inputs nor warms them up.)
+    std::vector<Input> inputs;
+    try {
+      FlatMesh femur = read_mesh(data + "/fd_femur.obj");
+      FlatMesh subdivided = generate::subdivide_midpoint(femur, 2);
+      generate::jitter_vertices(subdivided, 0.05, 1);
+      inputs.push_back({input_names[0], std::move(subdivided)});
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
+      return 1;
+    }
+    inputs.push_back({input_names[1], generate::shape_by_triangle_count(generate::Shape::Sphere, 30000, 1)});
+    std::vector<std::unique_ptr<Prepared>> prepared;
+    for (const Input& in : inputs) prepared.push_back(prepare(in));
+    // One untimed repetition first: the first calls otherwise pay for the
+    // caches and pages the preparation left cold.
+    for (const auto& p : prepared)
+      for (Mode m : modes) time_calls(*p, m);
     for (int r = 0; r < runs; ++r) {
       std::size_t e = 0;
       for (const auto& p : prepared)
