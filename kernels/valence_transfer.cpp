@@ -98,35 +98,23 @@ class Transfer {
     bad_before_ = bad_among(mesh_, region_, cos_degrees(ctx.bounds.max_angle));
   }
 
-  // Tries every admissible flip of v's link (with its compensating flip);
+  // Tries every admissible flip of v's link (with its compensating flips);
   // true when one committed.
   bool run(int32_t t) {
     if (bad_before_ == 0) return false;  // nothing to repair here
-    std::vector<int32_t> corners, needy_corners;
+    std::vector<int32_t> corners, needy;
     mesh_.corners_around(v_, corners);
     for (int32_t k : corners) {
       const int32_t p = mesh_.V[CornerMesh::next(k)], q = mesh_.V[CornerMesh::prev(k)];
-      const bool p_needy = rigid_after_losing_one(mesh_, p), q_needy = rigid_after_losing_one(mesh_, q);
-      if (p_needy && q_needy) continue;
-      const int32_t needy = p_needy ? p : q_needy ? q : -1;
-      if (needy >= 0 && !triangle_has(t, needy)) continue;
+      needy.clear();
+      for (int32_t u : {p, q})
+        if (rigid_after_losing_one(mesh_, u)) needy.push_back(u);
+      // Only a vertex of the bad triangle may be left short for a while (the reach).
+      if (std::any_of(needy.begin(), needy.end(), [&](int32_t u) { return !triangle_has(t, u); })) continue;
       FlipRecord first;
       if (!flip_edge(mesh_, k, ctx_.bounds, first)) continue;
       flipped_ = {first.t1, first.t2};
-      if (needy < 0) {
-        if (settle(-1)) return true;
-      } else {
-        mesh_.corners_around(needy, needy_corners);
-        for (int32_t k2 : needy_corners) {
-          const int32_t e1 = mesh_.V[CornerMesh::next(k2)], e2 = mesh_.V[CornerMesh::prev(k2)];
-          if (e1 == v_ || e2 == v_ || rigid_after_losing_one(mesh_, e1) || rigid_after_losing_one(mesh_, e2)) continue;
-          FlipRecord second;
-          if (!flip_edge(mesh_, k2, ctx_.bounds, second)) continue;
-          flipped_ = {first.t1, first.t2, second.t1, second.t2};
-          if (settle(needy)) return true;
-          undo_flip(mesh_, second);
-        }
-      }
+      if (compensate(needy, 0)) return true;
       undo_flip(mesh_, first);
     }
     return false;
@@ -143,16 +131,37 @@ class Transfer {
     return mesh_.V[3 * t] == u || mesh_.V[3 * t + 1] == u || mesh_.V[3 * t + 2] == u;
   }
 
+  // Gives needy[i], needy[i + 1], ... each its triangle back by a flip of an
+  // edge of its link whose ends both have one to spare, then settles; every
+  // combination in turn, undoing what fails.
+  bool compensate(const std::vector<int32_t>& needy, std::size_t i) {
+    if (i == needy.size()) return settle(needy);
+    std::vector<int32_t> corners;
+    mesh_.corners_around(needy[i], corners);
+    for (int32_t k : corners) {
+      const int32_t e1 = mesh_.V[CornerMesh::next(k)], e2 = mesh_.V[CornerMesh::prev(k)];
+      if (e1 == v_ || e2 == v_ || rigid_after_losing_one(mesh_, e1) || rigid_after_losing_one(mesh_, e2)) continue;
+      FlipRecord flip;
+      if (!flip_edge(mesh_, k, ctx_.bounds, flip)) continue;
+      flipped_.insert(flipped_.end(), {flip.t1, flip.t2});
+      if (compensate(needy, i + 1)) return true;
+      flipped_.resize(flipped_.size() - 2);
+      undo_flip(mesh_, flip);
+    }
+    return false;
+  }
+
   // With the flips done: keeps them when the positions as they are, or after
-  // a joint move of the interior vertices next to v and `needy`, pass.
-  bool settle(int32_t needy) {
+  // a joint move of the interior vertices next to v and the needy vertices, pass.
+  bool settle(const std::vector<int32_t>& needy) {
     std::vector<int32_t> movable, corners;
     auto add = [&](int32_t u) {
       if (!mesh_.is_boundary_vertex(u) && std::find(movable.begin(), movable.end(), u) == movable.end())
         movable.push_back(u);
     };
-    for (int32_t centre : {needy, v_}) {
-      if (centre < 0) continue;
+    std::vector<int32_t> centres = needy;
+    centres.push_back(v_);
+    for (int32_t centre : centres) {
       add(centre);
       mesh_.corners_around(centre, corners);
       for (int32_t c : corners) add(mesh_.V[CornerMesh::next(c)]);

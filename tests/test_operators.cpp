@@ -678,3 +678,70 @@ TEST_CASE("operators: a failed valence transfer leaves the mesh bit-identical", 
     CHECK(before.same_as(b.mesh));
   }
 }
+
+TEST_CASE("operators: valence transfer gives a triangle back to both ends of the flipped edge", "[operators]") {
+  // The survivor's rigid vertex (two triangles, straight boundary) has two
+  // link edges. Flipping the one to its boundary neighbour with three
+  // triangles leaves that neighbour and the five-valent inner vertex both
+  // rigid; the other is refused a compensation that makes the boundary
+  // neighbour rigid. Only compensating both ends repairs it, and then the
+  // joint move succeeds for some random streams (about 2 in 5): each
+  // success must hold every bound, each failure leave the mesh as it was.
+  const FlatMesh f = read_mesh(test::bundled("planar_survivor_both_needy.obj"));
+  constexpr double kFloor = 3.8745;  // the smallest angle of the generated mesh
+  int successes = 0;
+  for (uint64_t stream = 1; stream <= 16; ++stream) {
+    INFO("stream " << stream);
+    Bench b(f, kFloor);
+    REQUIRE(bad_count(b.mesh, 0.0) == 1);
+    REQUIRE(is_bad_triangle(position(b.mesh, b.mesh.V[0]), position(b.mesh, b.mesh.V[1]),
+                            position(b.mesh, b.mesh.V[2]), 0.0));
+    int32_t rigid = -1, three = -1, inner = -1;
+    for (int k = 0; k < 3; ++k) {
+      const int32_t v = b.mesh.V[k];
+      if (!b.mesh.is_boundary_vertex(v))
+        inner = v;
+      else
+        (b.mesh.valence(v) == 2 ? rigid : three) = v;
+    }
+    REQUIRE(rigid >= 0);
+    REQUIRE(b.mesh.valence(three) == 3);
+    REQUIRE(b.mesh.valence(inner) == 5);
+    std::vector<Vec3> boundary_before;
+    for (int32_t v = 0; v < b.mesh.vertex_slots(); ++v)
+      if (b.mesh.is_boundary_vertex(v)) boundary_before.push_back(position(b.mesh, v));
+    test::Snapshot before(b.mesh);
+    auto ctx = b.context();
+    RandomStream rng(stream, 0);
+    if (!valence_transfer(ctx, 0, rng)) {
+      CHECK(before.same_as(b.mesh));
+      continue;
+    }
+    ++successes;
+    CHECK(check_corner_mesh(b.mesh).empty());
+    CHECK(bad_count(b.mesh, 0.0) == 0);
+    CHECK(b.mesh.valence(rigid) == 3);  // the rigid vertex got its third triangle
+    CHECK(b.mesh.valence(three) >= 3);  // and neither end of the flipped edge became rigid
+    CHECK(b.mesh.valence(inner) >= 5);
+    CHECK(b.mesh.live_faces() == static_cast<int32_t>(f.num_faces()));  // flips only
+    double lo = 180;
+    for (int32_t t = 0; t < b.mesh.face_slots(); ++t) {
+      double a[3];
+      triangle_angles(position(b.mesh, b.mesh.V[3 * t]), position(b.mesh, b.mesh.V[3 * t + 1]),
+                      position(b.mesh, b.mesh.V[3 * t + 2]), a);
+      lo = std::min({lo, a[0], a[1], a[2]});
+      CHECK(face_normal(b.mesh, t).z > 0);  // orientation kept
+    }
+    CHECK(lo >= kFloor);
+    // Boundary vertices stay exactly where they were; moved ones stay on the plane.
+    std::size_t i = 0;
+    for (int32_t v = 0; v < b.mesh.vertex_slots(); ++v) {
+      if (b.mesh.is_boundary_vertex(v)) {
+        const Vec3 p = position(b.mesh, v), q = boundary_before[i++];
+        CHECK((p.x == q.x && p.y == q.y && p.z == q.z));
+      }
+      CHECK(b.mesh.z[v] == 0.0);
+    }
+  }
+  CHECK(successes >= 3);
+}
