@@ -337,7 +337,9 @@ bool search(OperatorContext& ctx, JointProblem& problem, int32_t bad_before, con
       for (int d = 0; d < kDirections; ++d) {
         const double a = offset + d * (2.0 * 3.14159265358979323846 / kDirections);
         const Vec3 q = here + step[k] * (std::cos(a) * t1 + std::sin(a) * t2);
-        const SurfaceIndex::Closest hit = ctx.surface.closest_point(q);
+        // `here` lies on the surface, step[k] from q: the closest point is
+        // within that (the unbounded search visited far more of the tree).
+        const SurfaceIndex::Closest hit = ctx.surface.closest_point(q, step[k]);
         ++ctx.darts;
         // A projection that jumps (another sheet of a thin part) or lands on
         // a triangle facing away is no step along the surface.
