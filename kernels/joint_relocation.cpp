@@ -257,6 +257,10 @@ class JointProblem {
       const Vec3 u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
       const double c = dot(u, v) / std::sqrt(norm2(u) * norm2(v));
       if (c > ctx_.bounds.cos_min && !as_found && !soft_[i]) return kInfeasible;
+      // Most angles lie well inside both targets and add nothing: their
+      // cosine says so without the arc cosine (a slack far above rounding,
+      // so the angles that do count are exactly as before).
+      if (c > cos_target_ + kCosineSlack && (!soft_[i] || c < cos_floor_target_ - kCosineSlack)) continue;
       const double angle = std::acos(std::clamp(c, -1.0, 1.0)) / kDegree;
       if (angle > target) s += (angle - target) * (angle - target);
       if (soft_[i] && angle < floor_target) s += (floor_target - angle) * (floor_target - angle);
@@ -269,7 +273,11 @@ class JointProblem {
     return dot(nf, ng) >= e.limit * std::sqrt(norm2(nf) * norm2(ng));
   }
 
+  static constexpr double kCosineSlack = 1e-9;
   OperatorContext& ctx_;
+  // Cosines of the search's targets (see face_penalty).
+  const double cos_target_ = std::cos((ctx_.bounds.max_angle - kTargetSlack) * kDegree);
+  const double cos_floor_target_ = std::cos((ctx_.bounds.min_angle + kTargetSlack) * kDegree);
   std::vector<int32_t> movable_;
   std::vector<Vec3> start_;
   std::vector<int32_t> faces_;
