@@ -4,6 +4,7 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <new>
@@ -94,6 +95,8 @@ RTCPointQuery make_query(Vec3 c, float radius) {
 }  // namespace
 
 SurfaceIndex::SurfaceIndex(const FlatMesh& input) : embree_(new Embree) {
+  static std::atomic<uint64_t> serials{0};
+  serial_ = ++serials;
   const std::size_t nv = input.num_vertices(), nf = input.num_faces();
   double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
   xyz_.resize(3 * nv);

@@ -53,6 +53,9 @@ class SurfaceIndex {
   // Boundary edges of the input as vertex pairs, oriented as in their face.
   const std::vector<int32_t>& boundary_segments() const { return boundary_segments_; }
   double bbox_diagonal() const { return bbox_diagonal_; }
+  // Unique to this index in the process (never reused, unlike its address):
+  // the key under which caches of query results keep them.
+  uint64_t serial() const { return serial_; }
 
  private:
   struct Embree;
@@ -68,6 +71,7 @@ class SurfaceIndex {
   std::vector<double> xyz_;                 // 3 per input vertex
   std::vector<int32_t> boundary_segments_;  // 2 per segment
   double bbox_diagonal_ = 0;
+  uint64_t serial_ = 0;
   std::unique_ptr<Embree> embree_;
 };
 
