@@ -8,6 +8,8 @@
 
 namespace ninety {
 
+// A repeated call (the same surface, centre, radius and normal) is answered
+// from the last few domains of the calling thread: the same pieces.
 void surface_domain(const SurfaceIndex& surface, Vec3 center, double radius, Vec3 mean_normal, SampleDomain& out);
 
 }  // namespace ninety

@@ -16,11 +16,13 @@
 // topology as it is, can succeed.
 //
 // How: flip an edge of the rigid vertex's link whose ends can lose a
-// triangle, or of which one end (a vertex of the bad triangle, the "needy"
-// one) then becomes rigid; in that case also flip an edge of the needy
-// vertex's link whose ends both have a triangle to spare, so that it gets its
-// triangle back from vertices that can afford it. Then the interior vertices
-// next to the rigid and the needy vertex move jointly (the pattern search of
+// triangle, or of which one or both ends (vertices of the bad triangle, the
+// "needy" ones) then become rigid; in that case also flip, for each needy
+// vertex, an edge of its link whose ends both have a triangle to spare, so
+// that it gets its triangle back from vertices that can afford it (both ends
+// are needy when the rigid vertex's boundary neighbour has three triangles
+// and its inner neighbour five: three flips in all). Then the interior
+// vertices next to the rigid and the needy vertices move jointly (the pattern search of
 // joint_relocation.cpp) until every changed triangle has all its angles
 // within the bounds, with the margin. The flipped triangles may start below
 // the floor (a flip in a thin fan by the boundary makes slivers): for them

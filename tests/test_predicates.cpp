@@ -9,6 +9,7 @@
 #include "kernels/dart_sampler.h"
 #include "kernels/fan_constraints.h"
 #include "kernels/random_stream.h"
+#include "kernels/surface_domain.h"
 #include "kernels/void_region.h"
 #include "surface/surface_index.h"
 #include "test_support.h"
@@ -294,6 +295,44 @@ TEST_CASE("predicates: surface index finds triangles and closest points", "[pred
   // The lattice is open: its boundary is four sides long.
   CHECK(index.boundary_segments().size() / 2 == 2 * (5 + 5));
   CHECK(index.distance_to_boundary({0.1, 2.0, 0.0}) == Approx(0.1).margin(0.3));
+}
+
+TEST_CASE("predicates: a repeated surface domain is the one computed afresh, for that surface only", "[predicates]") {
+  // The domain is the input triangles under the ball, facing the normal.
+  auto corners_in_ball = [](const FlatMesh& m, Vec3 c, double r) {
+    std::vector<Vec3> expected;
+    for (std::size_t t = 0; t < m.num_faces(); ++t) {
+      const Vec3 a{m.x[m.faces[3 * t]], m.y[m.faces[3 * t]], 0}, b{m.x[m.faces[3 * t + 1]], m.y[m.faces[3 * t + 1]], 0},
+          d{m.x[m.faces[3 * t + 2]], m.y[m.faces[3 * t + 2]], 0};
+      if (norm(closest_point_on_triangle(c, a, b, d) - c) <= r) expected.insert(expected.end(), {a, b, d});
+    }
+    return expected;
+  };
+  auto same_points = [](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (!(a[i].x == b[i].x && a[i].y == b[i].y && a[i].z == b[i].z)) return false;
+    return true;
+  };
+  const Vec3 centre{0.05, 0.02, 0}, up{0, 0, 1};
+  const double radius = 0.4;
+  SampleDomain first, again;
+  {
+    const FlatMesh wide = regular_fan(6, 1.0);
+    SurfaceIndex index(wide);
+    surface_domain(index, centre, radius, up, first);
+    surface_domain(index, centre, radius, up, again);
+    CHECK(same_points(first.points, corners_in_ball(wide, centre, radius)));
+    CHECK(same_points(again.points, first.points));
+  }
+  // Another surface, maybe at the same address, asked the same: its own
+  // triangles (smaller ones here), not the ones remembered for the first.
+  const FlatMesh narrow = regular_fan(12, 0.3);
+  SurfaceIndex index(narrow);
+  SampleDomain other;
+  surface_domain(index, centre, radius, up, other);
+  CHECK(same_points(other.points, corners_in_ball(narrow, centre, radius)));
+  CHECK_FALSE(same_points(other.points, first.points));
 }
 
 TEST_CASE("predicates: a closest-point search from a known ball finds what the full search finds", "[predicates]") {
