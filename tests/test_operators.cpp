@@ -588,6 +588,36 @@ struct Survivor {
 };
 // The smallest angle of the whole generated mesh, the floor of its run.
 constexpr double kSurvivorFloor = 4.345;
+
+// Where the boundary vertices of a planar survivor's mesh are, in slot order.
+std::vector<Vec3> boundary_positions(const CornerMesh& m) {
+  std::vector<Vec3> out;
+  for (int32_t v = 0; v < m.vertex_slots(); ++v)
+    if (m.is_boundary_vertex(v)) out.push_back(position(m, v));
+  return out;
+}
+
+// What a committed repair of a planar survivor must keep: every angle at or
+// above the floor, every triangle facing up, the boundary vertices exactly
+// where they were, and the moved ones on the plane.
+void check_planar_repair(const CornerMesh& m, const std::vector<Vec3>& boundary_before, double floor) {
+  double lo = 180;
+  for (int32_t t = 0; t < m.face_slots(); ++t) {
+    double a[3];
+    triangle_angles(position(m, m.V[3 * t]), position(m, m.V[3 * t + 1]), position(m, m.V[3 * t + 2]), a);
+    lo = std::min({lo, a[0], a[1], a[2]});
+    CHECK(face_normal(m, t).z > 0);  // orientation kept
+  }
+  CHECK(lo >= floor);
+  std::size_t i = 0;
+  for (int32_t v = 0; v < m.vertex_slots(); ++v) {
+    if (m.is_boundary_vertex(v)) {
+      const Vec3 p = position(m, v), q = boundary_before[i++];
+      CHECK((p.x == q.x && p.y == q.y && p.z == q.z));
+    }
+    CHECK(m.z[v] == 0.0);
+  }
+}
 }  // namespace
 
 TEST_CASE("operators: valence transfer repairs a two-triangle boundary vertex beside a five-valent one",
@@ -613,9 +643,7 @@ TEST_CASE("operators: valence transfer repairs a two-triangle boundary vertex be
     CHECK_FALSE(flip_then_relocate(ctx, 0, rng, 6));
     CHECK(before.same_as(b.mesh));
   }
-  std::vector<Vec3> boundary_before;
-  for (int32_t v = 0; v < b.mesh.vertex_slots(); ++v)
-    if (b.mesh.is_boundary_vertex(v)) boundary_before.push_back(position(b.mesh, v));
+  const std::vector<Vec3> boundary_before = boundary_positions(b.mesh);
   auto ctx = b.context();
   RandomStream rng(1, 0);
   REQUIRE(valence_transfer(ctx, 0, rng));
@@ -624,24 +652,7 @@ TEST_CASE("operators: valence transfer repairs a two-triangle boundary vertex be
   CHECK(b.mesh.valence(s.rigid) == 3);  // the rigid vertex got its third triangle
   CHECK(b.mesh.valence(s.inner) >= 5);  // and its neighbour did not become rigid
   CHECK(b.mesh.live_faces() == static_cast<int32_t>(f.num_faces()));  // flips only
-  double lo = 180;
-  for (int32_t t = 0; t < b.mesh.face_slots(); ++t) {
-    double a[3];
-    triangle_angles(position(b.mesh, b.mesh.V[3 * t]), position(b.mesh, b.mesh.V[3 * t + 1]),
-                    position(b.mesh, b.mesh.V[3 * t + 2]), a);
-    lo = std::min({lo, a[0], a[1], a[2]});
-    CHECK(face_normal(b.mesh, t).z > 0);  // orientation kept
-  }
-  CHECK(lo >= kSurvivorFloor);
-  // Boundary vertices stay exactly where they were; moved ones stay on the plane.
-  std::size_t i = 0;
-  for (int32_t v = 0; v < b.mesh.vertex_slots(); ++v) {
-    if (b.mesh.is_boundary_vertex(v)) {
-      const Vec3 p = position(b.mesh, v), q = boundary_before[i++];
-      CHECK((p.x == q.x && p.y == q.y && p.z == q.z));
-    }
-    CHECK(b.mesh.z[v] == 0.0);
-  }
+  check_planar_repair(b.mesh, boundary_before, kSurvivorFloor);
 }
 
 TEST_CASE("operators: a failed valence transfer leaves the mesh bit-identical", "[operators]") {
@@ -707,9 +718,7 @@ TEST_CASE("operators: valence transfer gives a triangle back to both ends of the
     REQUIRE(rigid >= 0);
     REQUIRE(b.mesh.valence(three) == 3);
     REQUIRE(b.mesh.valence(inner) == 5);
-    std::vector<Vec3> boundary_before;
-    for (int32_t v = 0; v < b.mesh.vertex_slots(); ++v)
-      if (b.mesh.is_boundary_vertex(v)) boundary_before.push_back(position(b.mesh, v));
+    const std::vector<Vec3> boundary_before = boundary_positions(b.mesh);
     test::Snapshot before(b.mesh);
     auto ctx = b.context();
     RandomStream rng(stream, 0);
@@ -724,24 +733,7 @@ TEST_CASE("operators: valence transfer gives a triangle back to both ends of the
     CHECK(b.mesh.valence(three) >= 3);  // and neither end of the flipped edge became rigid
     CHECK(b.mesh.valence(inner) >= 5);
     CHECK(b.mesh.live_faces() == static_cast<int32_t>(f.num_faces()));  // flips only
-    double lo = 180;
-    for (int32_t t = 0; t < b.mesh.face_slots(); ++t) {
-      double a[3];
-      triangle_angles(position(b.mesh, b.mesh.V[3 * t]), position(b.mesh, b.mesh.V[3 * t + 1]),
-                      position(b.mesh, b.mesh.V[3 * t + 2]), a);
-      lo = std::min({lo, a[0], a[1], a[2]});
-      CHECK(face_normal(b.mesh, t).z > 0);  // orientation kept
-    }
-    CHECK(lo >= kFloor);
-    // Boundary vertices stay exactly where they were; moved ones stay on the plane.
-    std::size_t i = 0;
-    for (int32_t v = 0; v < b.mesh.vertex_slots(); ++v) {
-      if (b.mesh.is_boundary_vertex(v)) {
-        const Vec3 p = position(b.mesh, v), q = boundary_before[i++];
-        CHECK((p.x == q.x && p.y == q.y && p.z == q.z));
-      }
-      CHECK(b.mesh.z[v] == 0.0);
-    }
+    check_planar_repair(b.mesh, boundary_before, kFloor);
   }
   CHECK(successes >= 3);
 }
