@@ -1,7 +1,10 @@
 // Relocation: remove one vertex and its edges, resample it in the void. An
 // interior vertex is resampled on the input triangles under its star; a
 // boundary vertex slides along the input boundary polyline between its two
-// boundary neighbours, and a boundary corner never moves.
+// boundary neighbours, and a boundary corner never moves. An interior
+// vertex's first candidate is its ring's centroid projected on the surface;
+// in strict mode it is taken without darts when its star's smallest angle
+// is at least that of the triangles around the star.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -26,6 +29,22 @@ double score_with_preference(const FanConstraints& fan, const Preference& prefer
   const double preferred = preference(p);
   if (!std::isfinite(preferred)) return -std::numeric_limits<double>::infinity();
   return std::isfinite(fan.score(p)) ? preferred : -std::numeric_limits<double>::infinity();
+}
+
+// The largest cosine of the angles of the triangles just outside the void
+// (across its ring edges): the cosine of their smallest angle.
+double outside_smallest_angle_cosine(const CornerMesh& mesh, const VoidRegion& region) {
+  double largest = -1.0;
+  for (int32_t o : region.outside) {
+    if (o < 0) continue;
+    const int32_t t = CornerMesh::face_of(o);
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 p = position(mesh, mesh.V[3 * t + k]);
+      const Vec3 u = position(mesh, mesh.V[3 * t + (k + 1) % 3]) - p, w = position(mesh, mesh.V[3 * t + (k + 2) % 3]) - p;
+      largest = std::max(largest, dot(u, w) / std::sqrt(norm2(u) * norm2(w)));
+    }
+  }
+  return largest;
 }
 
 // The void of an interior vertex: its star, with v the only vertex inside.
@@ -104,14 +123,34 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
       return false;
     }
   }
+  seeds.clear();
+  if (!preference) {
+    // The ring lies on the surface, within fan.radius() of its centre.
+    const Vec3 seed = ctx.surface.closest_point(fan.center(), fan.radius()).point;
+    // A strict seed whose smallest angle is no smaller than that of the
+    // triangles around the void is taken as it is: the darts would only
+    // raise an angle that is not the neighbourhood's smallest, and they
+    // need the surface's pieces first (the seed is acceptable in a third of
+    // kiss 1M's strict relocations; its first pass 13% faster). Taking any
+    // acceptable seed instead lowered the minimum angle of 4 of 40 data-set
+    // runs, by up to 0.25 degrees; with this bound 38 are the same.
+    if (mode == AcceptMode::Strict) {
+      const double seed_score = fan.score(seed);  // minus the largest cosine of its star's smallest angles
+      if (std::isfinite(seed_score) && seed_score >= -outside_smallest_angle_cosine(mesh, region)) {
+        ++ctx.darts;
+        mesh.x[v] = seed.x;
+        mesh.y[v] = seed.y;
+        mesh.z[v] = seed.z;
+        return true;
+      }
+    }
+    seeds.push_back(seed);
+  }
   surface_domain(ctx.surface, fan.center(), fan.radius(), fan.mean_normal(), domain);
   if (fan.can_rule_out() && !fan.may_hold_apex(domain)) {
     HopelessStarMemo::remember(v, star, ctx.bounds.cos_fold);
     return false;
   }
-  seeds.clear();
-  // The ring lies on the surface, within fan.radius() of its centre.
-  if (!preference) seeds.push_back(ctx.surface.closest_point(fan.center(), fan.radius()).point);
   auto score = [&](Vec3 p) { return score_with_preference(fan, preference, p); };
   SampleResult r = throw_darts(domain, seeds, ctx.sampler, rng, score, fan.pruner());
   ctx.darts += r.darts;

@@ -165,6 +165,93 @@ TEST_CASE("operators: relocation moves a displaced vertex back to good triangles
   CHECK(b.mesh.live_vertices() == static_cast<int32_t>(f.num_vertices()));
 }
 
+namespace {
+
+// The smallest angle, in degrees, of the triangles around vertex v.
+double star_smallest_angle(const CornerMesh& mesh, int32_t v) {
+  std::vector<int32_t> corners;
+  mesh.corners_around(v, corners);
+  double smallest = 180;
+  for (int32_t c : corners) {
+    const int32_t t = CornerMesh::face_of(c);
+    double a[3];
+    triangle_angles(position(mesh, mesh.V[3 * t]), position(mesh, mesh.V[3 * t + 1]), position(mesh, mesh.V[3 * t + 2]), a);
+    smallest = std::min({smallest, a[0], a[1], a[2]});
+  }
+  return smallest;
+}
+
+// The vertices across the ring edges of v's star: the apexes of the
+// triangles just outside it.
+std::vector<int32_t> outside_apexes(const FlatMesh& f, int32_t v) {
+  const CornerMesh m = CornerMesh::from_flat(f);
+  std::vector<int32_t> corners, apexes;
+  m.corners_around(v, corners);
+  for (int32_t c : corners) apexes.push_back(m.V[m.O[c]]);  // the corner at v faces a ring edge
+  return apexes;
+}
+
+}  // namespace
+
+TEST_CASE("operators: a strict relocation takes its seed at once when it is no worse than its surroundings",
+          "[operators]") {
+  // The ring of v is a regular hexagon, so its centroid (the seed) makes six
+  // equilateral triangles; one triangle outside the ring is made worse.
+  FlatMesh f = test::triangle_lattice(7, 7);
+  const int32_t v = 3 * 7 + 3;
+  const Vec3 lattice_point{f.x[v], f.y[v], f.z[v]};
+  f.x[v] += 0.42;
+  f.y[v] += 0.12;
+  const int32_t far = outside_apexes(f, v).front();
+  f.x[far] += 0.15;
+  Bench b(f);
+  auto ctx = b.context();
+  RandomStream rng(1, 0);
+  REQUIRE(relocate_vertex(ctx, v, AcceptMode::Strict, rng));
+  CHECK(ctx.darts == 1);  // the seed alone
+  CHECK(norm(position(b.mesh, v) - lattice_point) < 1e-12);
+  CHECK(star_smallest_angle(b.mesh, v) > 60 - 1e-9);
+  CHECK(bad_count(b.mesh, b.bounds.cos_max) == 0);
+}
+
+TEST_CASE("operators: a strict relocation whose seed is worse than its surroundings throws darts for a better point",
+          "[operators]") {
+  // Stretched along x, the lattice's triangles have angles of 54.2, 54.2
+  // and 71.6 degrees, and so has the star the seed (the ring's centroid)
+  // makes; the triangles outside the ring are made equilateral.
+  FlatMesh f = test::triangle_lattice(9, 9);
+  for (auto& x : f.x) x *= 1.25;
+  const int32_t v = 4 * 9 + 4;
+  const Vec3 lattice_point{f.x[v], f.y[v], f.z[v]};
+  const CornerMesh lattice = CornerMesh::from_flat(f);
+  std::vector<int32_t> corners;
+  lattice.corners_around(v, corners);
+  for (int32_t c : corners) {
+    // The apex across ring edge (a, b), moved to make (a, b, apex) equilateral.
+    const int32_t a = lattice.V[CornerMesh::next(c)], b = lattice.V[CornerMesh::prev(c)];
+    const int32_t apex = lattice.V[lattice.O[c]];
+    const Vec3 pa = position(lattice, a), pb = position(lattice, b), e = pb - pa;
+    const Vec3 out{e.y, -e.x, 0};  // the ring runs counter-clockwise: outward is to its right
+    const Vec3 p = 0.5 * (pa + pb) + (std::sqrt(3.0) / 2) * out;
+    f.x[apex] = p.x;
+    f.y[apex] = p.y;
+  }
+  f.x[v] += 0.5;
+  f.y[v] += 0.1;
+  Bench b(f);
+  auto ctx = b.context();
+  // The seed: the lattice point, whose star's smallest angle is 54.2 degrees.
+  const double seed_smallest = std::atan2(std::sqrt(3.0) / 2, 0.625) * 180 / 3.14159265358979323846;
+  RandomStream rng(1, 0);
+  REQUIRE(relocate_vertex(ctx, v, AcceptMode::Strict, rng));
+  CHECK(ctx.darts > 1);
+  CHECK(check_corner_mesh(b.mesh).empty());
+  CHECK(bad_count(b.mesh, b.bounds.cos_max) == 0);
+  // The best of the seed and the darts: never worse than the seed.
+  CHECK(star_smallest_angle(b.mesh, v) >= seed_smallest - 1e-9);
+  CHECK(norm(position(b.mesh, v) - lattice_point) > 0);
+}
+
 TEST_CASE("operators: a relocation hopeless under one fold bound is tried again under a wider one", "[operators]") {
   // A hexagon star whose centre stands 50 degrees above its ring, over a
   // flat input: every point of the input folds each new triangle 50
