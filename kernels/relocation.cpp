@@ -131,7 +131,8 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
     // triangles around the void is taken as it is: the darts would only
     // raise an angle that is not the neighbourhood's smallest, and they
     // need the surface's pieces first (the seed is acceptable in a third of
-    // kiss 1M's strict relocations; its first pass 13% faster). Taking any
+    // kiss 1M's strict relocations that reach the darts; its engine seconds
+    // 3.94 -> 3.64). Taking any
     // acceptable seed instead lowered the minimum angle of 4 of 40 data-set
     // runs, by up to 0.25 degrees; with this bound 38 are the same.
     if (mode == AcceptMode::Strict) {
