@@ -7,7 +7,7 @@
 // and the vertex lay on the straight segment between them.
 #include <cmath>
 
-#include "kernels/operator.h"
+#include "kernels/boundary_removal.h"
 
 namespace ninety {
 
@@ -31,6 +31,83 @@ bool merged_triangle_fits(const CornerMesh& mesh, const VoidRegion& fan, const A
 }
 
 }  // namespace
+
+bool remove_boundary_vertex_on_trial(CornerMesh& mesh, int32_t v, BoundaryRemovalRecord& record) {
+  VoidRegion fan;
+  if (!mesh.is_boundary_vertex(v) || !build_boundary_fan(mesh, v, fan) || fan.faces.size() != 2) return false;
+  const int32_t r0 = fan.ring[0], r1 = fan.ring[1], r2 = fan.ring[2];
+  const Vec3 pv = position(mesh, v), p0 = position(mesh, r0), p2 = position(mesh, r2);
+  if (dot(normalized(pv - p2), normalized(p0 - pv)) < std::cos(kStraightTurn * kDegree)) return false;
+  if (!mesh.is_boundary_vertex(r1) && mesh.valence(r1) - 1 < 3) return false;
+  std::vector<int32_t> corners;
+  mesh.corners_around(r0, corners);
+  for (int32_t c : corners)
+    if (mesh.V[CornerMesh::next(c)] == r2 || mesh.V[CornerMesh::prev(c)] == r2) return false;
+  record.vertex = v;
+  // The second slot, where the committed removal has always put the merged
+  // triangle (its two slots freed, then the last one taken again).
+  record.kept = fan.faces[1];
+  record.gone = fan.faces[0];
+  for (int k = 0; k < 3; ++k) {
+    record.V[k] = mesh.V[3 * record.kept + k];
+    record.O[k] = mesh.O[3 * record.kept + k];
+    record.V[3 + k] = mesh.V[3 * record.gone + k];
+    record.O[3 + k] = mesh.O[3 * record.gone + k];
+  }
+  record.across = {fan.outside[0], fan.outside[1]};
+  for (int k = 0; k < 2; ++k) record.across_O[k] = record.across[k] >= 0 ? mesh.O[record.across[k]] : -1;
+  record.ring = {r0, r1, r2};
+  for (int k = 0; k < 3; ++k) record.ring_corner[k] = mesh.vertex_corner[record.ring[k]];
+  record.vertex_corner = mesh.vertex_corner[v];
+  record.old_normal = {fan.inner_normal[0], fan.inner_normal[1]};
+  // The fan is (r0, r1, v), (r1, r2, v); the merged triangle (r0, r1, r2).
+  const int32_t t = record.kept, across_01 = fan.outside[0], across_12 = fan.outside[1];
+  mesh.clear_face(record.gone);
+  mesh.clear_vertex(v);
+  mesh.V[3 * t] = r0;
+  mesh.V[3 * t + 1] = r1;
+  mesh.V[3 * t + 2] = r2;
+  mesh.O[3 * t] = across_12;  // faces r1 -> r2
+  mesh.O[3 * t + 1] = -1;     // faces r2 -> r0: the boundary
+  mesh.O[3 * t + 2] = across_01;
+  if (across_12 >= 0) mesh.O[across_12] = 3 * t;
+  if (across_01 >= 0) mesh.O[across_01] = 3 * t + 2;
+  mesh.vertex_corner[r0] = 3 * t;
+  mesh.vertex_corner[r1] = 3 * t + 1;
+  mesh.vertex_corner[r2] = 3 * t + 2;
+  return true;
+}
+
+void undo_boundary_removal(CornerMesh& mesh, const BoundaryRemovalRecord& record) {
+  for (int k = 0; k < 3; ++k) {
+    mesh.V[3 * record.kept + k] = record.V[k];
+    mesh.O[3 * record.kept + k] = record.O[k];
+    mesh.V[3 * record.gone + k] = record.V[3 + k];
+    mesh.O[3 * record.gone + k] = record.O[3 + k];
+  }
+  for (int k = 0; k < 2; ++k)
+    if (record.across[k] >= 0) mesh.O[record.across[k]] = record.across_O[k];
+  for (int k = 0; k < 3; ++k) mesh.vertex_corner[record.ring[k]] = record.ring_corner[k];
+  mesh.vertex_corner[record.vertex] = record.vertex_corner;
+}
+
+bool boundary_removal_faces_like_before(const CornerMesh& mesh, const BoundaryRemovalRecord& record, double cos_fold) {
+  const int32_t t = record.kept;
+  const Vec3 p0 = position(mesh, mesh.V[3 * t]), p1 = position(mesh, mesh.V[3 * t + 1]), p2 = position(mesh, mesh.V[3 * t + 2]);
+  const Vec3 n = normalized(cross(p1 - p0, p2 - p0));
+  for (const Vec3& old : record.old_normal)
+    if (!(dot(n, old) >= cos_fold)) return false;
+  return true;
+}
+
+void commit_boundary_removal(OperatorContext& ctx, const BoundaryRemovalRecord& record) {
+  SlotAllocator serial(ctx.mesh);
+  SlotAllocator& slots = ctx.slots ? *ctx.slots : serial;
+  slots.release_face(record.gone);
+  slots.release_vertex(record.vertex);
+  if (static_cast<std::size_t>(record.vertex) < ctx.boundary.segment_of_vertex.size())
+    ctx.boundary.segment_of_vertex[record.vertex] = -1;
+}
 
 bool remove_boundary_vertex(OperatorContext& ctx, int32_t v, RandomStream& rng) {
   CornerMesh& mesh = ctx.mesh;
@@ -67,24 +144,10 @@ bool remove_boundary_vertex(OperatorContext& ctx, int32_t v, RandomStream& rng) 
     }
   }
 
-  SlotAllocator serial(mesh);
-  SlotAllocator& slots = ctx.slots ? *ctx.slots : serial;
-  for (int32_t t : fan.faces) slots.release_face(t);
-  slots.release_vertex(v);
-  const int32_t t = slots.take_face();
-  const int32_t across_01 = fan.outside[0], across_12 = fan.outside[1];
-  mesh.V[3 * t] = r0;
-  mesh.V[3 * t + 1] = r1;
-  mesh.V[3 * t + 2] = r2;
-  mesh.O[3 * t] = across_12;  // faces r1 -> r2
-  mesh.O[3 * t + 1] = -1;     // faces r2 -> r0: the boundary
-  mesh.O[3 * t + 2] = across_01;
-  if (across_12 >= 0) mesh.O[across_12] = 3 * t;
-  if (across_01 >= 0) mesh.O[across_01] = 3 * t + 2;
-  mesh.vertex_corner[r0] = 3 * t;
-  mesh.vertex_corner[r1] = 3 * t + 1;
-  mesh.vertex_corner[r2] = 3 * t + 2;
-  if (static_cast<std::size_t>(v) < ctx.boundary.segment_of_vertex.size()) ctx.boundary.segment_of_vertex[v] = -1;
+  BoundaryRemovalRecord removal;
+  // The same checks as above, all passed (moving r1 changes none of them).
+  if (!remove_boundary_vertex_on_trial(mesh, v, removal)) return false;
+  commit_boundary_removal(ctx, removal);
   return true;
 }
 
