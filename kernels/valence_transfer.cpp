@@ -21,7 +21,11 @@
 // vertex, an edge of its link whose ends both have a triangle to spare, so
 // that it gets its triangle back from vertices that can afford it (both ends
 // are needy when the rigid vertex's boundary neighbour has three triangles
-// and its inner neighbour five: three flips in all). Then the interior
+// and its inner neighbour five: three flips in all). A needy boundary vertex
+// that no such flip can serve (when the inner neighbour has six triangles,
+// every flip of the boundary neighbour's link leaves a third vertex short)
+// is removed instead, its two triangles made one, on trial like the flips
+// (boundary_removal.h). Then the interior
 // vertices next to the rigid and the needy vertices move jointly (the pattern search of
 // joint_relocation.cpp) until every changed triangle has all its angles
 // within the bounds, with the margin. The flipped triangles may start below
@@ -39,6 +43,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kernels/boundary_removal.h"
 #include "kernels/edge_flip.h"
 #include "kernels/operator.h"
 
@@ -116,7 +121,10 @@ class Transfer {
       FlipRecord first;
       if (!flip_edge(mesh_, k, ctx_.bounds, first)) continue;
       flipped_ = {first.t1, first.t2};
-      if (compensate(needy, 0)) return true;
+      if (compensate(needy, 0)) {
+        for (const BoundaryRemovalRecord& removal : removed_) commit_boundary_removal(ctx_, removal);
+        return true;
+      }
       undo_flip(mesh_, first);
     }
     return false;
@@ -126,6 +134,7 @@ class Transfer {
   std::vector<int32_t> flipped_sorted() const {
     std::vector<int32_t> f = flipped_;
     std::sort(f.begin(), f.end());
+    f.erase(std::unique(f.begin(), f.end()), f.end());
     return f;
   }
 
@@ -150,6 +159,24 @@ class Transfer {
       flipped_.resize(flipped_.size() - 2);
       undo_flip(mesh_, flip);
     }
+    // A needy boundary vertex the flips left with two triangles on a
+    // straight stretch can go instead: its two triangles become one (the
+    // boundary's ejection), taking from its inner neighbour the triangle the
+    // flip gave it, so the rigid vertex keeps its new one. Where every flip
+    // of the needy vertex's link would leave a third vertex short, this is
+    // the way out (a two-triangle boundary vertex beside a six-valent one).
+    BoundaryRemovalRecord removal;
+    if (mesh_.is_boundary_vertex(needy[i]) && remove_boundary_vertex_on_trial(mesh_, needy[i], removal)) {
+      const std::vector<int32_t> flipped_before = flipped_;
+      // The merged triangle is new, as the flipped ones are; the other slot is dead.
+      flipped_.erase(std::remove(flipped_.begin(), flipped_.end(), removal.gone), flipped_.end());
+      flipped_.push_back(removal.kept);
+      removed_.push_back(removal);
+      if (compensate(needy, i + 1)) return true;
+      removed_.pop_back();
+      flipped_ = flipped_before;
+      undo_boundary_removal(mesh_, removal);
+    }
     return false;
   }
 
@@ -161,7 +188,9 @@ class Transfer {
       if (!mesh_.is_boundary_vertex(u) && std::find(movable.begin(), movable.end(), u) == movable.end())
         movable.push_back(u);
     };
-    std::vector<int32_t> centres = needy;
+    std::vector<int32_t> centres;
+    for (int32_t u : needy)
+      if (mesh_.vertex_alive(u)) centres.push_back(u);  // a removed one is gone
     centres.push_back(v_);
     for (int32_t centre : centres) {
       add(centre);
@@ -170,10 +199,15 @@ class Transfer {
     }
     changed_ = flipped_;
     add_stars(mesh_, movable, changed_);
+    alive_region_.clear();
+    for (int32_t f : region_)
+      if (mesh_.face_alive(f)) alive_region_.push_back(f);
     auto verdict = [&]() -> int32_t {
       for (int32_t f : changed_)
         if (!within_bounds(mesh_, f, ctx_.bounds)) return -1;
-      return bad_among(mesh_, region_, cos_degrees(ctx_.bounds.max_angle));
+      for (const BoundaryRemovalRecord& removal : removed_)
+        if (!boundary_removal_faces_like_before(mesh_, removal, ctx_.bounds.cos_fold)) return -1;
+      return bad_among(mesh_, alive_region_, cos_degrees(ctx_.bounds.max_angle));
     };
     const int32_t now = verdict();
     const bool kept = (now >= 0 && now < bad_before_) ||
@@ -189,6 +223,8 @@ class Transfer {
   std::vector<int32_t> region_;  // every triangle the move can change (slots survive flips)
   int32_t bad_before_ = 0;
   std::vector<int32_t> flipped_, changed_;
+  std::vector<int32_t> alive_region_;  // region_ without the slots a removal left dead
+  std::vector<BoundaryRemovalRecord> removed_;  // removals on trial, oldest first
 };
 
 }  // namespace

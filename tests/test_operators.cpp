@@ -677,33 +677,43 @@ struct Survivor {
 constexpr double kSurvivorFloor = 4.345;
 
 // Where the boundary vertices of a planar survivor's mesh are, in slot order.
-std::vector<Vec3> boundary_positions(const CornerMesh& m) {
-  std::vector<Vec3> out;
+// The mesh-boundary vertices and where they are.
+std::vector<std::pair<int32_t, Vec3>> boundary_positions(const CornerMesh& m) {
+  std::vector<std::pair<int32_t, Vec3>> out;
   for (int32_t v = 0; v < m.vertex_slots(); ++v)
-    if (m.is_boundary_vertex(v)) out.push_back(position(m, v));
+    if (m.vertex_alive(v) && m.is_boundary_vertex(v)) out.emplace_back(v, position(m, v));
   return out;
 }
 
 // What a committed repair of a planar survivor must keep: every angle at or
 // above the floor, every triangle facing up, the boundary vertices exactly
-// where they were, and the moved ones on the plane.
-void check_planar_repair(const CornerMesh& m, const std::vector<Vec3>& boundary_before, double floor) {
+// where they were (but for at most `removed` of them, taken out of a straight
+// stretch), no new boundary vertex, and the moved ones on the plane.
+void check_planar_repair(const CornerMesh& m, const std::vector<std::pair<int32_t, Vec3>>& boundary_before,
+                         double floor, int removed = 0) {
   double lo = 180;
   for (int32_t t = 0; t < m.face_slots(); ++t) {
+    if (!m.face_alive(t)) continue;
     double a[3];
     triangle_angles(position(m, m.V[3 * t]), position(m, m.V[3 * t + 1]), position(m, m.V[3 * t + 2]), a);
     lo = std::min({lo, a[0], a[1], a[2]});
     CHECK(face_normal(m, t).z > 0);  // orientation kept
   }
   CHECK(lo >= floor);
-  std::size_t i = 0;
-  for (int32_t v = 0; v < m.vertex_slots(); ++v) {
-    if (m.is_boundary_vertex(v)) {
-      const Vec3 p = position(m, v), q = boundary_before[i++];
-      CHECK((p.x == q.x && p.y == q.y && p.z == q.z));
+  int gone = 0;
+  for (const auto& [v, q] : boundary_before) {
+    if (!m.vertex_alive(v)) {
+      ++gone;
+      continue;
     }
-    CHECK(m.z[v] == 0.0);
+    CHECK(m.is_boundary_vertex(v));
+    const Vec3 p = position(m, v);
+    CHECK((p.x == q.x && p.y == q.y && p.z == q.z));
   }
+  CHECK(gone == removed);
+  CHECK(boundary_positions(m).size() == boundary_before.size() - static_cast<std::size_t>(gone));
+  for (int32_t v = 0; v < m.vertex_slots(); ++v)
+    if (m.vertex_alive(v)) CHECK(m.z[v] == 0.0);
 }
 }  // namespace
 
@@ -730,7 +740,7 @@ TEST_CASE("operators: valence transfer repairs a two-triangle boundary vertex be
     CHECK_FALSE(flip_then_relocate(ctx, 0, rng, 6));
     CHECK(before.same_as(b.mesh));
   }
-  const std::vector<Vec3> boundary_before = boundary_positions(b.mesh);
+  const auto boundary_before = boundary_positions(b.mesh);
   auto ctx = b.context();
   RandomStream rng(1, 0);
   REQUIRE(valence_transfer(ctx, 0, rng));
@@ -783,8 +793,9 @@ TEST_CASE("operators: valence transfer gives a triangle back to both ends of the
   // triangles leaves that neighbour and the five-valent inner vertex both
   // rigid; the other is refused a compensation that makes the boundary
   // neighbour rigid. Only compensating both ends repairs it, and then the
-  // joint move succeeds for some random streams (about 2 in 5): each
-  // success must hold every bound, each failure leave the mesh as it was.
+  // joint move succeeds for some random streams (about 2 in 5); where it
+  // fails, removing the boundary neighbour instead repairs it: each success
+  // must hold every bound, each failure leave the mesh as it was.
   const FlatMesh f = read_mesh(test::bundled("planar_survivor_both_needy.obj"));
   constexpr double kFloor = 3.8745;  // the smallest angle of the generated mesh
   int successes = 0;
@@ -805,7 +816,7 @@ TEST_CASE("operators: valence transfer gives a triangle back to both ends of the
     REQUIRE(rigid >= 0);
     REQUIRE(b.mesh.valence(three) == 3);
     REQUIRE(b.mesh.valence(inner) == 5);
-    const std::vector<Vec3> boundary_before = boundary_positions(b.mesh);
+    const auto boundary_before = boundary_positions(b.mesh);
     test::Snapshot before(b.mesh);
     auto ctx = b.context();
     RandomStream rng(stream, 0);
@@ -817,10 +828,64 @@ TEST_CASE("operators: valence transfer gives a triangle back to both ends of the
     CHECK(check_corner_mesh(b.mesh).empty());
     CHECK(bad_count(b.mesh, 0.0) == 0);
     CHECK(b.mesh.valence(rigid) == 3);  // the rigid vertex got its third triangle
-    CHECK(b.mesh.valence(three) >= 3);  // and neither end of the flipped edge became rigid
-    CHECK(b.mesh.valence(inner) >= 5);
-    CHECK(b.mesh.live_faces() == static_cast<int32_t>(f.num_faces()));  // flips only
-    check_planar_repair(b.mesh, boundary_before, kFloor);
+    CHECK(b.mesh.valence(inner) >= 5);  // and the inner end of the flipped edge did not become rigid
+    // The boundary end got its triangle back by a flip, or went (its two
+    // triangles made one) where the joint move after the flips failed.
+    const bool removed = !b.mesh.vertex_alive(three);
+    if (removed) {
+      CHECK(b.mesh.live_faces() == static_cast<int32_t>(f.num_faces()) - 1);
+      CHECK(b.mesh.live_vertices() == static_cast<int32_t>(f.num_vertices()) - 1);
+    } else {
+      CHECK(b.mesh.valence(three) >= 3);
+      CHECK(b.mesh.live_faces() == static_cast<int32_t>(f.num_faces()));  // flips only
+    }
+    check_planar_repair(b.mesh, boundary_before, kFloor, removed ? 1 : 0);
   }
-  CHECK(successes >= 3);
+  CHECK(successes >= 12);  // 16 of 16 since the removal; 2 in 5 with flips alone
+}
+
+TEST_CASE("operators: valence transfer removes the boundary neighbour that no flip can give a triangle back",
+          "[operators]") {
+  // The survivor of data/planar_survivor_six_valent.obj: a two-triangle
+  // vertex on the straight boundary (90.0001 degrees), its inner neighbour
+  // with six triangles, its boundary neighbour with three. Flipping the
+  // link edge to that neighbour leaves it with two, and every flip of its
+  // own link would leave a third vertex short; removing it instead (its two
+  // triangles made one) lets the joint move repair the rigid vertex.
+  const FlatMesh f = read_mesh(test::bundled("planar_survivor_six_valent.obj"));
+  constexpr double kFloor = 4.345030575275722;  // the smallest angle of the generated mesh
+  int successes = 0;
+  for (uint64_t stream = 1; stream <= 16; ++stream) {
+    INFO("stream " << stream);
+    Bench b(f, kFloor);
+    REQUIRE(bad_count(b.mesh, 0.0) == 1);
+    int32_t rigid = -1, three = -1, inner = -1;
+    for (int k = 0; k < 3; ++k) {
+      const int32_t v = b.mesh.V[k];
+      if (!b.mesh.is_boundary_vertex(v))
+        inner = v;
+      else
+        (b.mesh.valence(v) == 2 ? rigid : three) = v;
+    }
+    REQUIRE(rigid >= 0);
+    REQUIRE(b.mesh.valence(three) == 3);
+    REQUIRE(b.mesh.valence(inner) == 6);
+    const auto boundary_before = boundary_positions(b.mesh);
+    test::Snapshot before(b.mesh);
+    auto ctx = b.context();
+    RandomStream rng(stream, 0);
+    if (!valence_transfer(ctx, 0, rng)) {
+      CHECK(before.same_as(b.mesh));
+      continue;
+    }
+    ++successes;
+    CHECK(check_corner_mesh(b.mesh).empty());
+    CHECK(bad_count(b.mesh, 0.0) == 0);
+    CHECK(b.mesh.valence(rigid) == 3);
+    CHECK_FALSE(b.mesh.vertex_alive(three));
+    CHECK(b.mesh.live_faces() == static_cast<int32_t>(f.num_faces()) - 1);
+    CHECK(b.mesh.live_vertices() == static_cast<int32_t>(f.num_vertices()) - 1);
+    check_planar_repair(b.mesh, boundary_before, kFloor, 1);
+  }
+  CHECK(successes >= 12);  // 16 of 16 when it was added
 }
