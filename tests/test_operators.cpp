@@ -661,22 +661,20 @@ namespace {
 // triangle 0, with a two-triangle vertex on the straight boundary whose
 // inner neighbour has five triangles.
 struct Survivor {
-  int32_t rigid = -1, inner = -1;
+  int32_t rigid = -1, inner = -1, boundary = -1;  // boundary: its other boundary vertex, if any
   explicit Survivor(const CornerMesh& m) {
     for (int k = 0; k < 3; ++k) {
       const int32_t v = m.V[k];
-      if (m.is_boundary_vertex(v) && m.valence(v) == 2) rigid = v;
-    }
-    for (int k = 0; k < 3; ++k) {
-      const int32_t v = m.V[k];
-      if (!m.is_boundary_vertex(v)) inner = v;
+      if (!m.is_boundary_vertex(v))
+        inner = v;
+      else
+        (m.valence(v) == 2 ? rigid : boundary) = v;
     }
   }
 };
 // The smallest angle of the whole generated mesh, the floor of its run.
 constexpr double kSurvivorFloor = 4.345;
 
-// Where the boundary vertices of a planar survivor's mesh are, in slot order.
 // The mesh-boundary vertices and where they are.
 std::vector<std::pair<int32_t, Vec3>> boundary_positions(const CornerMesh& m) {
   std::vector<std::pair<int32_t, Vec3>> out;
@@ -715,6 +713,50 @@ void check_planar_repair(const CornerMesh& m, const std::vector<std::pair<int32_
   for (int32_t v = 0; v < m.vertex_slots(); ++v)
     if (m.vertex_alive(v)) CHECK(m.z[v] == 0.0);
 }
+
+// The survivor of a cut-out planar mesh: its only bad triangle, face 0,
+// with a rigid (two-triangle) boundary vertex and an inner one.
+Survivor survivor_of(const CornerMesh& m) {
+  REQUIRE(bad_count(m, 0.0) == 1);
+  REQUIRE(is_bad_triangle(position(m, m.V[0]), position(m, m.V[1]), position(m, m.V[2]), 0.0));
+  const Survivor s(m);
+  REQUIRE(s.rigid >= 0);
+  REQUIRE(s.inner >= 0);
+  return s;
+}
+
+// Valence transfer on the survivor (face 0) of `f`, whose boundary
+// neighbour has three triangles and inner neighbour `inner_valence`, with
+// random streams 1 to 16: each failure must leave the mesh bit-identical,
+// each success give the rigid vertex its third triangle, hold every bound
+// and pass `check(mesh, survivor)`, which returns how many boundary
+// vertices the repair may have removed. Returns how many streams succeeded.
+template <class Check>
+int transfer_over_streams(const FlatMesh& f, double floor, int32_t inner_valence, const Check& check) {
+  int successes = 0;
+  for (uint64_t stream = 1; stream <= 16; ++stream) {
+    INFO("stream " << stream);
+    Bench b(f, floor);
+    const Survivor s = survivor_of(b.mesh);
+    REQUIRE(b.mesh.valence(s.boundary) == 3);
+    REQUIRE(b.mesh.valence(s.inner) == inner_valence);
+    const auto boundary_before = boundary_positions(b.mesh);
+    test::Snapshot before(b.mesh);
+    auto ctx = b.context();
+    RandomStream rng(stream, 0);
+    if (!valence_transfer(ctx, 0, rng)) {
+      CHECK(before.same_as(b.mesh));
+      continue;
+    }
+    ++successes;
+    CHECK(check_corner_mesh(b.mesh).empty());
+    CHECK(bad_count(b.mesh, 0.0) == 0);
+    CHECK(b.mesh.valence(s.rigid) == 3);  // the rigid vertex got its third triangle
+    const int removed = check(b.mesh, s);
+    check_planar_repair(b.mesh, boundary_before, floor, removed);
+  }
+  return successes;
+}
 }  // namespace
 
 TEST_CASE("operators: valence transfer repairs a two-triangle boundary vertex beside a five-valent one",
@@ -722,12 +764,7 @@ TEST_CASE("operators: valence transfer repairs a two-triangle boundary vertex be
   const FlatMesh f = read_mesh(test::bundled("planar_survivor.obj"));
   // The floor of the run it came from: that mesh's smallest angle.
   Bench b(f, kSurvivorFloor);
-  REQUIRE(bad_count(b.mesh, 0.0) == 1);
-  REQUIRE(is_bad_triangle(position(b.mesh, b.mesh.V[0]), position(b.mesh, b.mesh.V[1]),
-                          position(b.mesh, b.mesh.V[2]), 0.0));
-  const Survivor s(b.mesh);
-  REQUIRE(s.rigid >= 0);
-  REQUIRE(s.inner >= 0);
+  const Survivor s = survivor_of(b.mesh);
   REQUIRE(b.mesh.valence(s.inner) == 5);
   // No move the engine had applies: the lone moves and the removal fail.
   {
@@ -798,49 +835,20 @@ TEST_CASE("operators: valence transfer gives a triangle back to both ends of the
   // must hold every bound, each failure leave the mesh as it was.
   const FlatMesh f = read_mesh(test::bundled("planar_survivor_both_needy.obj"));
   constexpr double kFloor = 3.8745;  // the smallest angle of the generated mesh
-  int successes = 0;
-  for (uint64_t stream = 1; stream <= 16; ++stream) {
-    INFO("stream " << stream);
-    Bench b(f, kFloor);
-    REQUIRE(bad_count(b.mesh, 0.0) == 1);
-    REQUIRE(is_bad_triangle(position(b.mesh, b.mesh.V[0]), position(b.mesh, b.mesh.V[1]),
-                            position(b.mesh, b.mesh.V[2]), 0.0));
-    int32_t rigid = -1, three = -1, inner = -1;
-    for (int k = 0; k < 3; ++k) {
-      const int32_t v = b.mesh.V[k];
-      if (!b.mesh.is_boundary_vertex(v))
-        inner = v;
-      else
-        (b.mesh.valence(v) == 2 ? rigid : three) = v;
-    }
-    REQUIRE(rigid >= 0);
-    REQUIRE(b.mesh.valence(three) == 3);
-    REQUIRE(b.mesh.valence(inner) == 5);
-    const auto boundary_before = boundary_positions(b.mesh);
-    test::Snapshot before(b.mesh);
-    auto ctx = b.context();
-    RandomStream rng(stream, 0);
-    if (!valence_transfer(ctx, 0, rng)) {
-      CHECK(before.same_as(b.mesh));
-      continue;
-    }
-    ++successes;
-    CHECK(check_corner_mesh(b.mesh).empty());
-    CHECK(bad_count(b.mesh, 0.0) == 0);
-    CHECK(b.mesh.valence(rigid) == 3);  // the rigid vertex got its third triangle
-    CHECK(b.mesh.valence(inner) >= 5);  // and the inner end of the flipped edge did not become rigid
+  const int successes = transfer_over_streams(f, kFloor, 5, [&](const CornerMesh& m, const Survivor& s) {
+    CHECK(m.valence(s.inner) >= 5);  // the inner end of the flipped edge did not become rigid
     // The boundary end got its triangle back by a flip, or went (its two
     // triangles made one) where the joint move after the flips failed.
-    const bool removed = !b.mesh.vertex_alive(three);
+    const bool removed = !m.vertex_alive(s.boundary);
     if (removed) {
-      CHECK(b.mesh.live_faces() == static_cast<int32_t>(f.num_faces()) - 1);
-      CHECK(b.mesh.live_vertices() == static_cast<int32_t>(f.num_vertices()) - 1);
+      CHECK(m.live_faces() == static_cast<int32_t>(f.num_faces()) - 1);
+      CHECK(m.live_vertices() == static_cast<int32_t>(f.num_vertices()) - 1);
     } else {
-      CHECK(b.mesh.valence(three) >= 3);
-      CHECK(b.mesh.live_faces() == static_cast<int32_t>(f.num_faces()));  // flips only
+      CHECK(m.valence(s.boundary) >= 3);
+      CHECK(m.live_faces() == static_cast<int32_t>(f.num_faces()));  // flips only
     }
-    check_planar_repair(b.mesh, boundary_before, kFloor, removed ? 1 : 0);
-  }
+    return removed ? 1 : 0;
+  });
   CHECK(successes >= 12);  // 16 of 16 since the removal; 2 in 5 with flips alone
 }
 
@@ -854,38 +862,11 @@ TEST_CASE("operators: valence transfer removes the boundary neighbour that no fl
   // triangles made one) lets the joint move repair the rigid vertex.
   const FlatMesh f = read_mesh(test::bundled("planar_survivor_six_valent.obj"));
   constexpr double kFloor = 4.345030575275722;  // the smallest angle of the generated mesh
-  int successes = 0;
-  for (uint64_t stream = 1; stream <= 16; ++stream) {
-    INFO("stream " << stream);
-    Bench b(f, kFloor);
-    REQUIRE(bad_count(b.mesh, 0.0) == 1);
-    int32_t rigid = -1, three = -1, inner = -1;
-    for (int k = 0; k < 3; ++k) {
-      const int32_t v = b.mesh.V[k];
-      if (!b.mesh.is_boundary_vertex(v))
-        inner = v;
-      else
-        (b.mesh.valence(v) == 2 ? rigid : three) = v;
-    }
-    REQUIRE(rigid >= 0);
-    REQUIRE(b.mesh.valence(three) == 3);
-    REQUIRE(b.mesh.valence(inner) == 6);
-    const auto boundary_before = boundary_positions(b.mesh);
-    test::Snapshot before(b.mesh);
-    auto ctx = b.context();
-    RandomStream rng(stream, 0);
-    if (!valence_transfer(ctx, 0, rng)) {
-      CHECK(before.same_as(b.mesh));
-      continue;
-    }
-    ++successes;
-    CHECK(check_corner_mesh(b.mesh).empty());
-    CHECK(bad_count(b.mesh, 0.0) == 0);
-    CHECK(b.mesh.valence(rigid) == 3);
-    CHECK_FALSE(b.mesh.vertex_alive(three));
-    CHECK(b.mesh.live_faces() == static_cast<int32_t>(f.num_faces()) - 1);
-    CHECK(b.mesh.live_vertices() == static_cast<int32_t>(f.num_vertices()) - 1);
-    check_planar_repair(b.mesh, boundary_before, kFloor, 1);
-  }
+  const int successes = transfer_over_streams(f, kFloor, 6, [&](const CornerMesh& m, const Survivor& s) {
+    CHECK_FALSE(m.vertex_alive(s.boundary));
+    CHECK(m.live_faces() == static_cast<int32_t>(f.num_faces()) - 1);
+    CHECK(m.live_vertices() == static_cast<int32_t>(f.num_vertices()) - 1);
+    return 1;
+  });
   CHECK(successes >= 12);  // 16 of 16 when it was added
 }
