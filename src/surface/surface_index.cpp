@@ -128,8 +128,14 @@ SurfaceIndex::SurfaceIndex(const FlatMesh& input) : embree_(new Embree) {
   RTCDevice dev = embree_->device;
 
   embree_->triangles = rtcNewScene(dev);
+  // Low quality (a Morton build) for the scene and for the geometry: a
+  // one-geometry scene is built by Embree's two-level builder, which builds
+  // each geometry at the geometry's quality (medium, a SAH build, unless set),
+  // not the scene's. Queries are filtered exactly afterwards, so only their
+  // speed could differ: 1M kiss build 0.42 -> 0.18 s, the passes the same.
   rtcSetSceneBuildQuality(embree_->triangles, RTC_BUILD_QUALITY_LOW);
   RTCGeometry geom = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
+  rtcSetGeometryBuildQuality(geom, RTC_BUILD_QUALITY_LOW);
   auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                          3 * sizeof(float), nv));
   for (std::size_t i = 0; i < 3 * nv; ++i) vb[i] = static_cast<float>(xyz_[i]);
