@@ -136,6 +136,9 @@ struct Contract {
 // alias the input. The input must be an oriented manifold triangle mesh with
 // finite coordinates and no zero-area face (checked; Error otherwise; isolated
 // vertices are allowed and dropped). nv and nf count vertices and faces.
+// The vertices the engine kept (moved or not) keep their relative input order
+// in V_out, and so do the faces it kept in F_out; an input that needs no
+// change comes back as it was.
 Report remesh(const double* V_in, std::size_t nv, const std::int32_t* F_in, std::size_t nf,
               std::vector<double>& V_out, std::vector<std::int32_t>& F_out, const Options& options = {});
 

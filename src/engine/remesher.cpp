@@ -11,6 +11,7 @@
 #include "engine/spatial_order.h"
 #include "kernels/random_stream.h"
 #include "mesh/slot_allocator.h"
+#include "mesh/spatial_reorder.h"
 
 namespace ninety {
 
@@ -148,15 +149,21 @@ Remesher::Remesher(const FlatMesh& input, const RemeshOptions& options)
                                                           static_cast<std::size_t>(options_.threads));
   arena_ = options_.threads > 0 ? std::make_unique<tbb::task_arena>(options_.threads)
                                 : std::make_unique<tbb::task_arena>();
-  // The surface index (mostly Embree's BVH build) and the corner table do
-  // not depend on each other: built side by side, on the run's threads (a
-  // loop of two, whose guarantees the TSan build states; scripts/tsan/).
+  // Both are built from the input in Morton order (neighbours in space near
+  // in memory; see mesh/spatial_reorder.h), and input_order_ keeps the way
+  // back for result(). The surface index (mostly Embree's BVH build) and the
+  // corner table do not depend on each other: built side by side, on the
+  // run's threads (a loop of two, whose guarantees the TSan build states;
+  // scripts/tsan/).
   arena_->execute([&] {
+    SpatialReorder reordered = spatially_reordered(input);
+    input_order_.vertices = std::move(reordered.vertex_slot);
+    input_order_.faces = std::move(reordered.face_slot);
     tbb::parallel_for(0, 2, [&](int part) {
       if (part == 0)
-        surface_ = std::make_unique<SurfaceIndex>(input);
+        surface_ = std::make_unique<SurfaceIndex>(reordered.mesh);
       else
-        mesh_ = CornerMesh::from_flat(input);
+        mesh_ = CornerMesh::from_flat(reordered.mesh);
     });
   });
   start_ = std::chrono::steady_clock::now();

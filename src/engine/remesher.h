@@ -75,10 +75,16 @@ class Remesher {
   // Polled between triangles: true stops the run at the next safe point.
   std::function<bool()> should_stop;
 
+  // The working mesh and the surface index hold the input spatially
+  // reordered (see mesh/spatial_reorder.h): their slots are not the input's
+  // indices. result() lists what is left of the input in the input's order.
   const CornerMesh& mesh() const { return mesh_; }
   const SurfaceIndex& surface() const { return *surface_; }
   const AngleBounds& bounds() const { return bounds_; }
-  FlatMesh result() const { return mesh_.to_flat(); }
+  // The mesh now: the vertices and faces in the slots of input vertices and
+  // faces first, in the input's order, then the new ones. An input that
+  // needed no change comes back as it was.
+  FlatMesh result() const { return mesh_.to_flat(&input_order_); }
   // A full scan; the passes keep the bad set instead (bad_faces_).
   int64_t count_bad() const;
   // The bad triangles as the passes track them (equal to count_bad()).
@@ -106,6 +112,7 @@ class Remesher {
   RemeshOptions options_;
   std::unique_ptr<SurfaceIndex> surface_;
   CornerMesh mesh_;
+  CornerMesh::SlotOrder input_order_;  // the slot of each input vertex and face
   BoundaryTrack boundary_;
   AngleBounds bounds_;
   ScheduleState state_;

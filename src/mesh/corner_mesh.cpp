@@ -52,23 +52,35 @@ CornerMesh CornerMesh::from_flat(const FlatMesh& mesh) {
   return m;
 }
 
-FlatMesh CornerMesh::to_flat() const {
+FlatMesh CornerMesh::to_flat(const SlotOrder* order) const {
   FlatMesh out;
   std::vector<int32_t> new_index(x.size(), -1);
   const auto live = static_cast<std::size_t>(live_vertices());
   out.x.reserve(live);
   out.y.reserve(live);
   out.z.reserve(live);
-  for (int32_t v = 0; v < vertex_slots(); ++v) {
-    if (!vertex_alive(v)) continue;
+  auto add_vertex = [&](int32_t v) {
+    if (!vertex_alive(v) || new_index[v] >= 0) return;
     new_index[v] = static_cast<int32_t>(out.x.size());
     out.add_vertex(x[v], y[v], z[v]);
-  }
+  };
+  if (order)
+    for (int32_t v : order->vertices) add_vertex(v);
+  for (int32_t v = 0; v < vertex_slots(); ++v) add_vertex(v);
   out.faces.reserve(static_cast<std::size_t>(live_faces_) * 3);
-  for (int32_t t = 0; t < face_slots(); ++t) {
-    if (!face_alive(t)) continue;
+  // Faces named in `order` are not listed again in slot order.
+  std::vector<uint8_t> listed(order ? V.size() / 3 : 0, 0);
+  auto add_face = [&](int32_t t) {
+    if (!face_alive(t)) return;
+    if (order) {
+      if (listed[static_cast<std::size_t>(t)]) return;
+      listed[static_cast<std::size_t>(t)] = 1;
+    }
     out.add_face(new_index[V[3 * t]], new_index[V[3 * t + 1]], new_index[V[3 * t + 2]]);
-  }
+  };
+  if (order)
+    for (int32_t t : order->faces) add_face(t);
+  for (int32_t t = 0; t < face_slots(); ++t) add_face(t);
   return out;
 }
 

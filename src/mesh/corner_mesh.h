@@ -23,8 +23,15 @@ class CornerMesh {
   // Builds the corner table. The input must be an oriented manifold with
   // boundary (see validate_mesh); unreferenced vertices stay dead slots.
   static CornerMesh from_flat(const FlatMesh& mesh);
-  // Live triangles and referenced vertices, renumbered densely in slot order.
-  FlatMesh to_flat() const;
+  // The order to list live slots in: the slots named here first, in this
+  // order (each at most once; dead ones skipped), then every other live slot
+  // in slot order.
+  struct SlotOrder {
+    std::vector<int32_t> vertices, faces;
+  };
+  // Live triangles and referenced vertices, renumbered densely in slot order
+  // (or in `order`).
+  FlatMesh to_flat(const SlotOrder* order = nullptr) const;
 
   static int32_t next(int32_t c) { return (c % 3 == 2) ? c - 2 : c + 1; }
   static int32_t prev(int32_t c) { return (c % 3 == 0) ? c + 2 : c - 1; }
