@@ -84,6 +84,9 @@ class FanConstraints {
   // before any dart. See fan_slab_clip.cpp.
   bool may_hold_apex(const SampleDomain& domain) const;
   bool can_rule_out() const { return allowed_obtuse() <= 0 && bounds_.max_angle <= 90.0; }
+  // can_rule_out() of a Strict fan, known before it is built (none of its
+  // new triangles may be obtuse, whatever the removed ones were).
+  static bool strict_can_rule_out(const AngleBounds& bounds) { return bounds.max_angle <= 90.0; }
   // True when the slabs and fold wedges of all ring edges (the convex
   // conditions may_hold_apex clips by) have no point in common anywhere in
   // the cube of half-size `reach` about the ring's centre, by a margin far

@@ -108,13 +108,21 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
   thread_local SampleDomain domain;
   thread_local std::vector<Vec3> seeds;
   if (!interior_star_void(mesh, v, region)) return false;
-  FanConstraints fan(mesh, region, ctx.bounds, mode);
   // No point under the star can be the new apex: hopeless, no dart needed.
+  // A star proven so before is known by its positions alone; in Strict mode
+  // that is asked before the fan is built (a quarter of kiss 1M's strict
+  // relocations end there).
   thread_local std::vector<Vec3> star;
-  if (fan.can_rule_out()) {
+  auto memo_knows_hopeless = [&] {
     star.assign(1, position(mesh, v));
     for (int32_t w : region.ring) star.push_back(position(mesh, w));
-    if (HopelessStarMemo::known(v, star, ctx.bounds.cos_fold)) return false;
+    return HopelessStarMemo::known(v, star, ctx.bounds.cos_fold);
+  };
+  const bool asked_memo = mode == AcceptMode::Strict && FanConstraints::strict_can_rule_out(ctx.bounds);
+  if (asked_memo && memo_knows_hopeless()) return false;
+  FanConstraints fan(mesh, region, ctx.bounds, mode);
+  if (fan.can_rule_out()) {
+    if (!asked_memo && memo_knows_hopeless()) return false;
     // Most hopeless stars are told by their ring alone, without the surface
     // (the ring lies on it, so every surface point is within the bounding
     // box's diagonal of the ring's centre in each coordinate).
