@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <limits>
 #include <numeric>
+#include <utility>
 
 #include "engine/remesher.h"
 #include "generate/implicit_shapes.h"
@@ -49,6 +50,20 @@ bool same_mesh(const FlatMesh& a, const FlatMesh& b) {
   return a.x == b.x && a.y == b.y && a.z == b.z && a.faces == b.faces;
 }
 
+// A reordered copy and where each vertex and face went.
+struct Reordered {
+  FlatMesh mesh;
+  std::vector<int32_t> vertex_slot, face_slot;
+};
+Reordered reordered(const FlatMesh& input) {
+  Reordered r;
+  r.mesh = input;
+  SpatialReorder slots = spatially_reorder(r.mesh);
+  r.vertex_slot = std::move(slots.vertex_slot);
+  r.face_slot = std::move(slots.face_slot);
+  return r;
+}
+
 FlatMesh scattered_sphere() {
   const FlatMesh sphere = generate::isosurface(generate::Shape::Sphere, 12, 1);
   std::size_t step = sphere.num_vertices() / 3 + 1;
@@ -61,7 +76,7 @@ FlatMesh scattered_sphere() {
 TEST_CASE("spatial reorder: the same faces, each with its corners in order, on vertices in Morton order") {
   const FlatMesh input = scattered_sphere();
   REQUIRE(input.num_faces() > 500);
-  const SpatialReorder r = spatially_reordered(input);
+  Reordered r = reordered(input);
   REQUIRE(r.vertex_slot.size() == input.num_vertices());
   REQUIRE(r.face_slot.size() == input.num_faces());
   CHECK(is_permutation_of_indices(r.vertex_slot));
@@ -117,7 +132,7 @@ TEST_CASE("spatial reorder: vertices in one Morton cell keep their input order")
   m.add_vertex(0, 1, 0);
   m.add_face(1, 2, 3);
   m.add_face(2, 0, 3);
-  const SpatialReorder r = spatially_reordered(m);
+  const Reordered r = reordered(m);
   CHECK(r.vertex_slot[1] == 0);
   CHECK(r.vertex_slot[2] == 1);
   CHECK(r.face_slot[0] == 0);  // both faces' smallest vertex is slot 0 or 1: input order
@@ -126,7 +141,7 @@ TEST_CASE("spatial reorder: vertices in one Morton cell keep their input order")
 
 TEST_CASE("spatial reorder: the corner table lists the mesh back in the input's order") {
   const FlatMesh input = scattered_sphere();
-  const SpatialReorder r = spatially_reordered(input);
+  const Reordered r = reordered(input);
   const CornerMesh mesh = CornerMesh::from_flat(r.mesh);
   CornerMesh::SlotOrder order{r.vertex_slot, r.face_slot};
   CHECK(same_mesh(mesh.to_flat(&order), input));

@@ -147,12 +147,12 @@ Report report(const RemeshReport& r) {
   return out;
 }
 
-Report run(const FlatMesh& input, const Options& options, std::vector<double>& V_out,
+Report run(FlatMesh input, const Options& options, std::vector<double>& V_out,
            std::vector<std::int32_t>& F_out) {
   const RemeshOptions opt = engine_options(options);
   validate_mesh(input, kSource);
   const std::unique_ptr<Schedule> schedule = rl::make_schedule(options.schedule, opt.seed);
-  Remesher remesher(input, opt);
+  Remesher remesher(std::move(input), opt);
   if (options.on_pass)
     remesher.on_pass = [&](const PassResult& pass, const ScheduleState& state) {
       PassInfo info;
@@ -213,8 +213,7 @@ std::string version() { return NINETY_VERSION_STRING; }
 Report remesh(const double* V_in, std::size_t nv, const std::int32_t* F_in, std::size_t nf,
               std::vector<double>& V_out, std::vector<std::int32_t>& F_out, const Options& options) {
   return translate_errors([&] {
-    const FlatMesh input = to_flat(V_in, nv, F_in, nf);
-    return run(input, options, V_out, F_out);
+    return run(to_flat(V_in, nv, F_in, nf), options, V_out, F_out);
   });
 }
 

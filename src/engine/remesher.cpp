@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -140,7 +141,7 @@ std::vector<int32_t> bad_face_slots(const CornerMesh& mesh, double max_angle) {
   return bad;
 }
 
-Remesher::Remesher(const FlatMesh& input, const RemeshOptions& options)
+Remesher::Remesher(FlatMesh input, const RemeshOptions& options)
     : options_(options) {
   // More threads than cores is allowed (oversubscribed), e.g. to show that
   // the result does not depend on the thread count.
@@ -156,16 +157,17 @@ Remesher::Remesher(const FlatMesh& input, const RemeshOptions& options)
   // run's threads (a loop of two, whose guarantees the TSan build states;
   // scripts/tsan/).
   arena_->execute([&] {
-    SpatialReorder reordered = spatially_reordered(input);
-    input_order_.vertices = std::move(reordered.vertex_slot);
-    input_order_.faces = std::move(reordered.face_slot);
+    SpatialReorder slots = spatially_reorder(input);
+    input_order_.vertices = std::move(slots.vertex_slot);
+    input_order_.faces = std::move(slots.face_slot);
     tbb::parallel_for(0, 2, [&](int part) {
       if (part == 0)
-        surface_ = std::make_unique<SurfaceIndex>(reordered.mesh);
+        surface_ = std::make_unique<SurfaceIndex>(input);
       else
-        mesh_ = CornerMesh::from_flat(reordered.mesh);
+        mesh_ = CornerMesh::from_flat(input);
     });
   });
+  input = FlatMesh{};  // held by mesh_ and surface_ now
   start_ = std::chrono::steady_clock::now();
   boundary_.init(mesh_, *surface_);
   arena_->execute([&] { report_.in = summarize(mesh_, options_.max_angle); });

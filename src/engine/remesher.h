@@ -59,8 +59,10 @@ struct EffortPlan {
 
 class Remesher {
  public:
-  // `input` must already be validated (an oriented manifold, no zero-area face).
-  Remesher(const FlatMesh& input, const RemeshOptions& options);
+  // `input` must already be validated (an oriented manifold, no zero-area
+  // face). Taken by value and reordered in place: a caller done with its
+  // mesh moves it in, and a huge mesh is not held twice.
+  Remesher(FlatMesh input, const RemeshOptions& options);
 
   // One pass of `op` over every current bad triangle; with a chooser, of
   // the operator it picks per triangle.

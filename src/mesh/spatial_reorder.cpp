@@ -1,4 +1,4 @@
-// Morton reordering of a flat mesh (see spatial_reorder.h).
+// Morton reordering of a flat mesh, in place (see spatial_reorder.h).
 #include "mesh/spatial_reorder.h"
 
 #include <tbb/parallel_for.h>
@@ -11,57 +11,68 @@
 
 namespace ninety {
 
-SpatialReorder spatially_reordered(const FlatMesh& input) {
-  const std::size_t nv = input.num_vertices(), nf = input.num_faces();
+namespace {
+
+// values[i] moves to values[slot[i]].
+template <class T>
+void scatter(std::vector<T>& values, const std::vector<int32_t>& slot) {
+  std::vector<T> moved(values.size());
+  tbb::parallel_for(std::size_t{0}, values.size(),
+                    [&](std::size_t i) { moved[static_cast<std::size_t>(slot[i])] = values[i]; });
+  values.swap(moved);
+}
+
+}  // namespace
+
+SpatialReorder spatially_reorder(FlatMesh& mesh) {
+  const std::size_t nv = mesh.num_vertices(), nf = mesh.num_faces();
   SpatialReorder out;
   double lo[3], hi[3];
   std::fill(lo, lo + 3, std::numeric_limits<double>::infinity());
   std::fill(hi, hi + 3, -std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < nv; ++i) {
-    const double p[3] = {input.x[i], input.y[i], input.z[i]};
+    const double p[3] = {mesh.x[i], mesh.y[i], mesh.z[i]};
     for (int k = 0; k < 3; ++k) {
       lo[k] = std::min(lo[k], p[k]);
       hi[k] = std::max(hi[k], p[k]);
     }
   }
   const MortonGrid grid = MortonGrid::over(lo, hi);
-  // (key, input index): sorted, equal keys keep the input order.
-  std::vector<std::pair<uint64_t, int32_t>> keyed(nv);
-  tbb::parallel_for(std::size_t{0}, nv, [&](std::size_t i) {
-    keyed[i] = {grid.key(input.x[i], input.y[i], input.z[i]), static_cast<int32_t>(i)};
-  });
-  std::sort(keyed.begin(), keyed.end());
-
   out.vertex_slot.resize(nv);
-  out.mesh.x.resize(nv);
-  out.mesh.y.resize(nv);
-  out.mesh.z.resize(nv);
-  tbb::parallel_for(std::size_t{0}, nv, [&](std::size_t j) {
-    const int32_t i = keyed[j].second;
-    out.vertex_slot[static_cast<std::size_t>(i)] = static_cast<int32_t>(j);
-    out.mesh.x[j] = input.x[static_cast<std::size_t>(i)];
-    out.mesh.y[j] = input.y[static_cast<std::size_t>(i)];
-    out.mesh.z[j] = input.z[static_cast<std::size_t>(i)];
+  {
+    // (key, index): sorted, equal keys keep their order.
+    std::vector<std::pair<uint64_t, int32_t>> keyed(nv);
+    tbb::parallel_for(std::size_t{0}, nv, [&](std::size_t i) {
+      keyed[i] = {grid.key(mesh.x[i], mesh.y[i], mesh.z[i]), static_cast<int32_t>(i)};
+    });
+    std::sort(keyed.begin(), keyed.end());
+    tbb::parallel_for(std::size_t{0}, nv, [&](std::size_t j) {
+      out.vertex_slot[static_cast<std::size_t>(keyed[j].second)] = static_cast<int32_t>(j);
+    });
+  }
+  scatter(mesh.x, out.vertex_slot);
+  scatter(mesh.y, out.vertex_slot);
+  scatter(mesh.z, out.vertex_slot);
+  tbb::parallel_for(std::size_t{0}, mesh.faces.size(), [&](std::size_t c) {
+    mesh.faces[c] = out.vertex_slot[static_cast<std::size_t>(mesh.faces[c])];
   });
-  keyed = {};
 
-  // Faces by their smallest new vertex: a stable counting sort.
-  std::vector<int32_t> first_of(nv + 1, 0);
+  // Faces by their smallest vertex: a stable counting sort.
   auto smallest = [&](std::size_t f) {
-    const int32_t* c = &input.faces[3 * f];
-    return std::min({out.vertex_slot[static_cast<std::size_t>(c[0])], out.vertex_slot[static_cast<std::size_t>(c[1])],
-                     out.vertex_slot[static_cast<std::size_t>(c[2])]});
+    return static_cast<std::size_t>(std::min({mesh.faces[3 * f], mesh.faces[3 * f + 1], mesh.faces[3 * f + 2]}));
   };
-  for (std::size_t f = 0; f < nf; ++f) ++first_of[static_cast<std::size_t>(smallest(f)) + 1];
+  std::vector<int32_t> first_of(nv + 1, 0);
+  for (std::size_t f = 0; f < nf; ++f) ++first_of[smallest(f) + 1];
   for (std::size_t v = 0; v < nv; ++v) first_of[v + 1] += first_of[v];
   out.face_slot.resize(nf);
-  out.mesh.faces.resize(3 * nf);
-  for (std::size_t f = 0; f < nf; ++f) {
-    const auto g = static_cast<std::size_t>(first_of[static_cast<std::size_t>(smallest(f))]++);
-    out.face_slot[f] = static_cast<int32_t>(g);
-    for (int k = 0; k < 3; ++k)
-      out.mesh.faces[3 * g + k] = out.vertex_slot[static_cast<std::size_t>(input.faces[3 * f + k])];
-  }
+  for (std::size_t f = 0; f < nf; ++f) out.face_slot[f] = first_of[smallest(f)]++;
+  first_of = {};
+  std::vector<int32_t> moved(mesh.faces.size());
+  tbb::parallel_for(std::size_t{0}, nf, [&](std::size_t f) {
+    const auto g = static_cast<std::size_t>(out.face_slot[f]);
+    for (int k = 0; k < 3; ++k) moved[3 * g + k] = mesh.faces[3 * f + k];
+  });
+  mesh.faces.swap(moved);
   return out;
 }
 

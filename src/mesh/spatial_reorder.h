@@ -1,6 +1,6 @@
-// spatially_reordered: the same mesh with its vertices in Morton (Z-order)
-// order of their positions and its faces in the order of their smallest new
-// vertex index, with the slot each input vertex and face went to.
+// spatially_reorder: puts a mesh's vertices in Morton (Z-order) order of
+// their positions and its faces in the order of their smallest new vertex
+// index, in place, and returns the slot each vertex and face went to.
 //
 // The engine works on a million-triangle mesh by walking neighbourhoods:
 // stars, rings, the candidate triangles under a void. Where the input lists
@@ -18,14 +18,14 @@
 namespace ninety {
 
 struct SpatialReorder {
-  FlatMesh mesh;                        // the reordered mesh
-  std::vector<int32_t> vertex_slot;     // input vertex i is mesh vertex vertex_slot[i]
-  std::vector<int32_t> face_slot;       // input face f is mesh face face_slot[f]
+  std::vector<int32_t> vertex_slot;  // vertex i went to slot vertex_slot[i]
+  std::vector<int32_t> face_slot;    // face f went to slot face_slot[f]
 };
 
 // Deterministic: ties (vertices in the same cell, faces with the same
-// smallest vertex) keep their input order. Each face keeps its corners in
-// their order, so orientation is kept.
-SpatialReorder spatially_reordered(const FlatMesh& input);
+// smallest vertex) keep their order. Each face keeps its corners in their
+// order, so orientation is kept. In place, so that a huge mesh is not held
+// twice: beside the mesh, at most one array of its size at a time.
+SpatialReorder spatially_reorder(FlatMesh& mesh);
 
 }  // namespace ninety

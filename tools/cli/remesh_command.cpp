@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include <tbb/global_control.h>
 
@@ -95,7 +96,7 @@ int remesh_command(int argc, char** argv) {
   auto seconds_since = [](std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   };
-  Remesher remesher(input, opt);
+  Remesher remesher(std::move(input), opt);
   remesher.should_stop = [] { return stop_requested(); };
   if (!opt.quiet)
     std::fprintf(stderr, "set up: %lld triangles, %lld obtuse  %8.2f s\n",
