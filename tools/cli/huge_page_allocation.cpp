@@ -17,7 +17,19 @@
 // host's operator new); glibc's own switch, GLIBC_TUNABLES=
 // glibc.malloc.hugetlb=1, has the same effect on every allocation. The
 // nothrow forms need no replacement: libstdc++'s call these.
+//
+// The program also fixes glibc's mmap threshold at 1 MiB. By default it
+// moves: each time a mapped block is freed, blocks up to that size come from
+// the heap afterwards, and a heap does not give freed memory back while
+// anything above it lives. Set-up frees blocks of tens of megabytes (the
+// file's bytes, the input arrays once the engine holds the mesh), so the
+// passes' arrays of a few megabytes then filled the heap: kiss 1M peaked at
+// 338 MB, and at 256 MB with the threshold fixed, in the same time
+// (GLIBC_TUNABLES=glibc.malloc.mmap_threshold=1048576 does it elsewhere).
 #include <sys/mman.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include <cstdint>
 #include <cstdlib>
@@ -37,6 +49,11 @@
 
 #ifndef NINETY_SANITIZED_ALLOCATOR
 namespace {
+
+#if defined(__GLIBC__)
+// Before main, so every allocation of the run is under the fixed threshold.
+const bool kMmapThresholdFixed = ::mallopt(M_MMAP_THRESHOLD, 1 << 20) == 1;
+#endif
 
 constexpr std::size_t kHugePage = std::size_t(2) << 20;
 constexpr std::size_t kLargeAllocation = std::size_t(4) << 20;
