@@ -138,7 +138,7 @@ struct Contract {
 // vertices are allowed and dropped). nv and nf count vertices and faces.
 // The vertices the engine kept (moved or not) keep their relative input order
 // in V_out, and so do the faces it kept in F_out; an input that needs no
-// change comes back as it was.
+// change comes back as it was (without its isolated vertices, if any).
 Report remesh(const double* V_in, std::size_t nv, const std::int32_t* F_in, std::size_t nf,
               std::vector<double>& V_out, std::vector<std::int32_t>& F_out, const Options& options = {});
 
