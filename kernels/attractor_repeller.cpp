@@ -37,6 +37,12 @@ void restore(CornerMesh& mesh, const std::vector<SavedPosition>& saved) {
   }
 }
 
+// The fallback's darts go first to the surface near the vertex: most of
+// the moves it finds are short (about 65% under 0.15 of the vertex's
+// distance to the centre), and darts over the whole star find them about
+// once in a hundred.
+constexpr double kNearFirst = 0.2;
+
 // Moves each interior ring vertex toward (`toward` > 0) or away from the
 // centre by a non-worsening move, aiming at `toward` of the distance: the
 // farthest of a few steps straight toward that point (pull_vertex), and, once
@@ -65,7 +71,7 @@ std::vector<SavedPosition> move_ring(OperatorContext& ctx, const VoidRegion& reg
       return -norm(p - target);
     };
     if (pull_vertex(ctx, b, target, prefer) ||
-        (ctx.wide_voids && relocate_vertex(ctx, b, AcceptMode::NonWorsening, rng, prefer)))
+        (ctx.wide_voids && relocate_vertex(ctx, b, AcceptMode::NonWorsening, rng, prefer, kNearFirst)))
       saved.push_back({b, pb});
   }
   return saved;

@@ -58,8 +58,11 @@ using Preference = std::function<double(Vec3)>;
 bool apply_operator(Operator op, OperatorContext& ctx, int32_t t, RandomStream& rng);
 
 // The building blocks, exposed for the composite operators and the tests.
+// near_first > 0 (an interior vertex only): the first two dart levels go
+// to the surface within a cube of half-size near_first * the star's radius
+// about the vertex, the rest to the whole star (the same number of levels).
 bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStream& rng,
-                     const Preference& preference = nullptr);
+                     const Preference& preference = nullptr, double near_first = 0);
 // A non-worsening move of interior vertex v toward `target`: the farthest
 // of 1, 1/2, 1/4, 1/8 of the way there (projected on the input surface)
 // that `preference` does not refuse. No darts: the attractor and repeller

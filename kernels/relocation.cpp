@@ -99,7 +99,7 @@ bool relocate_boundary_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, 
 }  // namespace
 
 bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStream& rng,
-                     const Preference& preference) {
+                     const Preference& preference, double near_first) {
   CornerMesh& mesh = ctx.mesh;
   if (mesh.is_boundary_vertex(v)) return relocate_boundary_vertex(ctx, v, mode, rng, preference);
   // Scratch kept per thread (a relocation never runs inside another one):
@@ -161,8 +161,21 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
     return false;
   }
   auto score = [&](Vec3 p) { return score_with_preference(fan, preference, p); };
-  SampleResult r = throw_darts(domain, seeds, ctx.sampler, rng, score, fan.pruner());
-  ctx.darts += r.darts;
+  SamplerOptions rest = ctx.sampler;
+  SampleResult r;
+  if (near_first > 0) {
+    thread_local SampleDomain near;
+    clip_to_cube(domain, position(mesh, v), near_first * fan.radius(), near);
+    SamplerOptions first = ctx.sampler;
+    first.levels = std::min(first.levels, 1);
+    r = throw_darts(near, seeds, first, rng, score, fan.pruner());
+    ctx.darts += r.darts;
+    rest.levels = std::max(0, ctx.sampler.levels - 2);
+  }
+  if (!r.found) {
+    r = throw_darts(domain, seeds, rest, rng, score, fan.pruner());
+    ctx.darts += r.darts;
+  }
   if (!r.found) return false;
   mesh.x[v] = r.point.x;
   mesh.y[v] = r.point.y;

@@ -65,4 +65,38 @@ void surface_domain(const SurfaceIndex& surface, Vec3 center, double radius, Vec
   r.domain.points = out.points;
 }
 
+void clip_to_cube(const SampleDomain& domain, Vec3 center, double half, SampleDomain& out) {
+  out.arity = 3;
+  out.clear();
+  // A triangle cut by six planes has at most nine corners.
+  constexpr int kMax = 12;
+  Vec3 poly[kMax], next[kMax];
+  for (std::size_t i = 0; i < domain.size(); ++i) {
+    int n = 3;
+    for (int k = 0; k < 3; ++k) poly[k] = domain.points[3 * i + static_cast<std::size_t>(k)];
+    // Keep the side where sign * (p[axis] - centre[axis]) <= half.
+    for (int plane = 0; plane < 6 && n > 0; ++plane) {
+      const int axis = plane / 2;
+      const double sign = plane % 2 == 0 ? 1.0 : -1.0;
+      auto outside = [&](Vec3 p) {
+        const double c[3] = {p.x - center.x, p.y - center.y, p.z - center.z};
+        return sign * c[axis] - half;
+      };
+      int m = 0;
+      for (int k = 0; k < n; ++k) {
+        const Vec3 a = poly[k], b = poly[(k + 1) % n];
+        const double da = outside(a), db = outside(b);
+        if (da <= 0) next[m++] = a;
+        if ((da <= 0) != (db <= 0)) next[m++] = a + (da / (da - db)) * (b - a);
+      }
+      n = m;
+      for (int k = 0; k < n; ++k) poly[k] = next[k];
+    }
+    for (int k = 1; k + 1 < n; ++k) {
+      if (!(norm2(cross(poly[k] - poly[0], poly[k + 1] - poly[0])) > 0)) continue;
+      out.points.insert(out.points.end(), {poly[0], poly[k], poly[k + 1]});
+    }
+  }
+}
+
 }  // namespace ninety

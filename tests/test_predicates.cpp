@@ -335,6 +335,54 @@ TEST_CASE("predicates: a repeated surface domain is the one computed afresh, for
   CHECK_FALSE(same_points(other.points, first.points));
 }
 
+TEST_CASE("predicates: a domain clipped to a cube is exactly its part inside the cube", "[predicates]") {
+  auto area = [](const SampleDomain& d) {
+    double a = 0;
+    for (std::size_t i = 0; i < d.size(); ++i)
+      a += 0.5 * norm(cross(d.points[3 * i + 1] - d.points[3 * i], d.points[3 * i + 2] - d.points[3 * i]));
+    return a;
+  };
+  SampleDomain one;
+  one.points = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}};
+  SampleDomain out;
+  clip_to_cube(one, {0, 0, 0}, 1.0, out);  // the unit square of the triangle
+  CHECK(area(out) == Approx(1.0).epsilon(1e-12));
+  clip_to_cube(one, {0, 0, 0}, 5.0, out);  // wholly inside: unchanged
+  REQUIRE(out.size() == 1);
+  CHECK(area(out) == Approx(2.0).epsilon(1e-12));
+  clip_to_cube(one, {10, 0, 0}, 1.0, out);  // wholly outside: nothing
+  CHECK(out.size() == 0);
+
+  // Random triangles about a unit cube: every clipped corner is in the cube
+  // and in its triangle's plane, and the area kept is the share of uniform
+  // points of the triangle that fall in the cube.
+  RandomStream rng(7, 0, 0, 0);
+  auto coordinate = [&] { return 3.0 * rng.uniform() - 1.5; };
+  for (int trial = 0; trial < 40; ++trial) {
+    SampleDomain tri;
+    for (int k = 0; k < 3; ++k) tri.points.push_back({coordinate(), coordinate(), coordinate()});
+    clip_to_cube(tri, {0, 0, 0}, 1.0, out);
+    const Vec3 a = tri.points[0], n = normalized(cross(tri.points[1] - a, tri.points[2] - a));
+    for (const Vec3& p : out.points) {
+      CHECK(std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) <= 1.0 + 1e-12);
+      CHECK(std::abs(dot(p - a, n)) < 1e-12);
+    }
+    int inside = 0;
+    constexpr int kSamples = 20000;
+    for (int i = 0; i < kSamples; ++i) {
+      double u = rng.uniform(), v = rng.uniform();
+      if (u + v > 1) {
+        u = 1 - u;
+        v = 1 - v;
+      }
+      const Vec3 p = a + u * (tri.points[1] - a) + v * (tri.points[2] - a);
+      inside += std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) <= 1.0;
+    }
+    const double whole = area(tri), share = static_cast<double>(inside) / kSamples;
+    CHECK(std::abs(area(out) / whole - share) < 0.02);
+  }
+}
+
 TEST_CASE("predicates: a closest-point search from a known ball finds what the full search finds", "[predicates]") {
   // A curved surface (the femur), query points off it, and as the bound
   // the distance to one of its vertices: the triangle, point and distance
