@@ -85,7 +85,7 @@ class Remesher {
   const AngleBounds& bounds() const { return bounds_; }
   // The mesh now: the vertices and faces in the slots of input vertices and
   // faces first, in the input's order, then the new ones. An input that
-  // needed no change comes back as it was.
+  // needed no change comes back as it was, less its isolated vertices.
   FlatMesh result() const { return mesh_.to_flat(&input_order_); }
   // A full scan; the passes keep the bad set instead (bad_faces_).
   int64_t count_bad() const;
