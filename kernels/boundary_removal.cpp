@@ -48,12 +48,7 @@ bool remove_boundary_vertex_on_trial(CornerMesh& mesh, int32_t v, BoundaryRemova
   // triangle (its two slots freed, then the last one taken again).
   record.kept = fan.faces[1];
   record.gone = fan.faces[0];
-  for (int k = 0; k < 3; ++k) {
-    record.V[k] = mesh.V[3 * record.kept + k];
-    record.O[k] = mesh.O[3 * record.kept + k];
-    record.V[3 + k] = mesh.V[3 * record.gone + k];
-    record.O[3 + k] = mesh.O[3 * record.gone + k];
-  }
+  record.rows.save(mesh, record.kept, record.gone);
   record.across = {fan.outside[0], fan.outside[1]};
   for (int k = 0; k < 2; ++k) record.across_O[k] = record.across[k] >= 0 ? mesh.O[record.across[k]] : -1;
   record.ring = {r0, r1, r2};
@@ -79,12 +74,7 @@ bool remove_boundary_vertex_on_trial(CornerMesh& mesh, int32_t v, BoundaryRemova
 }
 
 void undo_boundary_removal(CornerMesh& mesh, const BoundaryRemovalRecord& record) {
-  for (int k = 0; k < 3; ++k) {
-    mesh.V[3 * record.kept + k] = record.V[k];
-    mesh.O[3 * record.kept + k] = record.O[k];
-    mesh.V[3 * record.gone + k] = record.V[3 + k];
-    mesh.O[3 * record.gone + k] = record.O[3 + k];
-  }
+  record.rows.restore(mesh, record.kept, record.gone);
   for (int k = 0; k < 2; ++k)
     if (record.across[k] >= 0) mesh.O[record.across[k]] = record.across_O[k];
   for (int k = 0; k < 3; ++k) mesh.vertex_corner[record.ring[k]] = record.ring_corner[k];

@@ -10,12 +10,13 @@
 #include <cstdint>
 
 #include "kernels/operator.h"
+#include "kernels/triangle_pair_rows.h"
 
 namespace ninety {
 
 struct BoundaryRemovalRecord {
   int32_t vertex = -1, kept = -1, gone = -1;  // kept: the merged triangle's slot
-  std::array<int32_t, 6> V{}, O{};            // of kept, then of gone, as they were
+  TrianglePairRows rows;                      // of kept, then of gone, as they were
   std::array<int32_t, 2> across{}, across_O{};  // corners outside the merged triangle's inner edges
   std::array<int32_t, 3> ring{}, ring_corner{};
   int32_t vertex_corner = -1;

@@ -16,16 +16,11 @@
 namespace ninety {
 
 void undo_flip(CornerMesh& mesh, const FlipRecord& r) {
-  for (int k = 0; k < 3; ++k) {
-    mesh.V[3 * r.t1 + k] = r.V[k];
-    mesh.O[3 * r.t1 + k] = r.O[k];
-    mesh.V[3 * r.t2 + k] = r.V[3 + k];
-    mesh.O[3 * r.t2 + k] = r.O[3 + k];
-  }
+  r.rows.restore(mesh, r.t1, r.t2);
   // The outside corners pointed at the old corners again.
   for (int k = 0; k < 6; ++k) {
     const int32_t corner = k < 3 ? 3 * r.t1 + k : 3 * r.t2 + k - 3;
-    if (r.O[k] >= 0) mesh.O[r.O[k]] = corner;
+    if (r.rows.O[k] >= 0) mesh.O[r.rows.O[k]] = corner;
   }
   for (int k = 0; k < 4; ++k) mesh.vertex_corner[r.vertices[k]] = r.vertex_corner[k];
 }
@@ -56,12 +51,7 @@ bool flip_edge(CornerMesh& mesh, int32_t c, const AngleBounds& bounds, FlipRecor
 
   record.t1 = t1;
   record.t2 = t2;
-  for (int k = 0; k < 3; ++k) {
-    record.V[k] = mesh.V[3 * t1 + k];
-    record.O[k] = mesh.O[3 * t1 + k];
-    record.V[3 + k] = mesh.V[3 * t2 + k];
-    record.O[3 + k] = mesh.O[3 * t2 + k];
-  }
+  record.rows.save(mesh, t1, t2);
   record.vertices = {w, a, b, d};
   for (int k = 0; k < 4; ++k) record.vertex_corner[k] = mesh.vertex_corner[record.vertices[k]];
   // The corners outside the quad, across its edges w-a, a-d, d-b, b-w.

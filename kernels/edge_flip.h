@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "kernels/fan_constraints.h"
+#include "kernels/triangle_pair_rows.h"
 #include "mesh/corner_mesh.h"
 
 namespace ninety {
@@ -13,7 +14,7 @@ namespace ninety {
 // What a flip overwrites, so that it can be undone exactly.
 struct FlipRecord {
   int32_t t1 = -1, t2 = -1;
-  std::array<int32_t, 6> V{}, O{};
+  TrianglePairRows rows;  // of t1 and t2 as they were
   std::array<int32_t, 4> outside{}, vertices{}, vertex_corner{};
 };
 

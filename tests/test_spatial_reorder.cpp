@@ -4,7 +4,6 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <limits>
 #include <numeric>
 #include <utility>
 
@@ -93,15 +92,11 @@ TEST_CASE("spatial reorder: the same faces, each with its corners in order, on v
             r.vertex_slot[static_cast<std::size_t>(input.faces[3 * f + k])]);
 
   // Morton keys never decrease along the new order, nor faces' smallest vertex.
-  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  for (std::size_t i = 0; i < input.num_vertices(); ++i) {
-    const double p[3] = {input.x[i], input.y[i], input.z[i]};
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], p[k]);
-      hi[k] = std::max(hi[k], p[k]);
-    }
-  }
-  const MortonGrid grid = MortonGrid::over(lo, hi);
+  const MortonGrid grid = MortonGrid::over_points(input.num_vertices(), [&](std::size_t i, double* p) {
+    p[0] = input.x[i];
+    p[1] = input.y[i];
+    p[2] = input.z[i];
+  });
   int decreasing_keys = 0, decreasing_faces = 0;
   for (std::size_t j = 1; j < r.mesh.num_vertices(); ++j)
     decreasing_keys += grid.key(r.mesh.x[j], r.mesh.y[j], r.mesh.z[j]) <

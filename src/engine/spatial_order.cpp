@@ -2,7 +2,6 @@
 #include "engine/spatial_order.h"
 
 #include <algorithm>
-#include <limits>
 #include <utility>
 
 #include "mesh/morton.h"
@@ -13,21 +12,15 @@ void spatial_order(const CornerMesh& mesh, const std::vector<int32_t>& faces, st
   const std::size_t n = faces.size();
   thread_local std::vector<double> centroid;  // scratch: 3 per face
   centroid.resize(3 * n);
-  double lo[3], hi[3];
-  std::fill(lo, lo + 3, std::numeric_limits<double>::infinity());
-  std::fill(hi, hi + 3, -std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < n; ++i) {
     const int32_t* v = &mesh.V[3 * static_cast<std::size_t>(faces[i])];
-    const double c[3] = {(mesh.x[v[0]] + mesh.x[v[1]] + mesh.x[v[2]]) / 3,
-                         (mesh.y[v[0]] + mesh.y[v[1]] + mesh.y[v[2]]) / 3,
-                         (mesh.z[v[0]] + mesh.z[v[1]] + mesh.z[v[2]]) / 3};
-    for (int k = 0; k < 3; ++k) {
-      centroid[3 * i + k] = c[k];
-      lo[k] = std::min(lo[k], c[k]);
-      hi[k] = std::max(hi[k], c[k]);
-    }
+    centroid[3 * i] = (mesh.x[v[0]] + mesh.x[v[1]] + mesh.x[v[2]]) / 3;
+    centroid[3 * i + 1] = (mesh.y[v[0]] + mesh.y[v[1]] + mesh.y[v[2]]) / 3;
+    centroid[3 * i + 2] = (mesh.z[v[0]] + mesh.z[v[1]] + mesh.z[v[2]]) / 3;
   }
-  const MortonGrid grid = MortonGrid::over(lo, hi);
+  const MortonGrid grid = MortonGrid::over_points(n, [&](std::size_t i, double* p) {
+    for (int k = 0; k < 3; ++k) p[k] = centroid[3 * i + k];
+  });
   thread_local std::vector<std::pair<uint64_t, int32_t>> keyed;
   keyed.resize(n);
   for (std::size_t i = 0; i < n; ++i) {

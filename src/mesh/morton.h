@@ -3,7 +3,9 @@
 // along a Z curve and neighbours in space mostly end up near in the order.
 #pragma once
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <limits>
 
 namespace ninety {
 
@@ -32,6 +34,24 @@ struct MortonGrid {
     const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 0.0});
     g.scale = extent > 0 ? kCells / extent : 0.0;
     return g;
+  }
+
+  // The grid over the box of n points; point(i) writes point i's three
+  // coordinates into its argument.
+  template <class Point>
+  static MortonGrid over_points(std::size_t n, const Point& point) {
+    double lo[3], hi[3];
+    std::fill(lo, lo + 3, std::numeric_limits<double>::infinity());
+    std::fill(hi, hi + 3, -std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < n; ++i) {
+      double p[3];
+      point(i, p);
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], p[k]);
+        hi[k] = std::max(hi[k], p[k]);
+      }
+    }
+    return over(lo, hi);
   }
 
   uint64_t key(double x, double y, double z) const {

@@ -4,7 +4,6 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <limits>
 #include <utility>
 
 #include "mesh/morton.h"
@@ -27,17 +26,11 @@ void scatter(std::vector<T>& values, const std::vector<int32_t>& slot) {
 SpatialReorder spatially_reorder(FlatMesh& mesh) {
   const std::size_t nv = mesh.num_vertices(), nf = mesh.num_faces();
   SpatialReorder out;
-  double lo[3], hi[3];
-  std::fill(lo, lo + 3, std::numeric_limits<double>::infinity());
-  std::fill(hi, hi + 3, -std::numeric_limits<double>::infinity());
-  for (std::size_t i = 0; i < nv; ++i) {
-    const double p[3] = {mesh.x[i], mesh.y[i], mesh.z[i]};
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], p[k]);
-      hi[k] = std::max(hi[k], p[k]);
-    }
-  }
-  const MortonGrid grid = MortonGrid::over(lo, hi);
+  const MortonGrid grid = MortonGrid::over_points(nv, [&](std::size_t i, double* p) {
+    p[0] = mesh.x[i];
+    p[1] = mesh.y[i];
+    p[2] = mesh.z[i];
+  });
   out.vertex_slot.resize(nv);
   {
     // (key, index): sorted, equal keys keep their order.
