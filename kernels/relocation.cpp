@@ -49,9 +49,7 @@ double outside_smallest_angle_cosine(const CornerMesh& mesh, const VoidRegion& r
 
 // The void of an interior vertex: its star, with v the only vertex inside.
 bool interior_star_void(const CornerMesh& mesh, int32_t v, VoidRegion& region) {
-  thread_local std::vector<int32_t> star;  // scratch: no allocation per call
-  vertex_star(mesh, v, star);
-  return build_closed_void(mesh, star, region) && region.interior.size() == 1;
+  return build_star_void(mesh, v, region) && region.interior.size() == 1;
 }
 
 bool relocate_boundary_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStream& rng,

@@ -25,29 +25,18 @@ void edge_star(const CornerMesh& mesh, int32_t u, int32_t v, std::vector<int32_t
     if (std::find(faces.begin(), faces.end(), t) == faces.end()) faces.push_back(t);
 }
 
-bool build_closed_void(const CornerMesh& mesh, const std::vector<int32_t>& faces, VoidRegion& out) {
-  out.faces = faces;
-  out.interior.clear();
-  out.ring.clear();
-  out.outside.clear();
-  out.inner_normal.clear();
-  out.closed = true;
-  auto in_set = [&](int32_t t) { return std::find(faces.begin(), faces.end(), t) != faces.end(); };
+namespace {
 
-  struct Edge {
-    int32_t from, to, outside;
-    Vec3 normal;
-  };
-  thread_local std::vector<Edge> edges;  // scratch: no allocation per call
-  edges.clear();
-  for (int32_t t : faces) {
-    Vec3 n = face_normal(mesh, t);
-    for (int k = 0; k < 3; ++k) {
-      int32_t c = 3 * t + k, o = mesh.O[c];
-      if (o < 0 || !in_set(CornerMesh::face_of(o)))
-        edges.push_back({mesh.V[CornerMesh::next(c)], mesh.V[CornerMesh::prev(c)], o, n});
-    }
-  }
+// A void's boundary edge from -> to, with the corner across it (-1 on the
+// mesh boundary) and the unit normal of the removed triangle on it.
+struct RingEdgeUse {
+  int32_t from, to, outside;
+  Vec3 normal;
+};
+
+// Orders the void's boundary edges into out's ring, starting at edges[0];
+// false when they do not form one simple cycle.
+bool walk_ring(const std::vector<RingEdgeUse>& edges, VoidRegion& out) {
   const std::size_t k = edges.size();
   if (k < 3) return false;
   for (std::size_t i = 0; i < k; ++i)
@@ -66,7 +55,36 @@ bool build_closed_void(const CornerMesh& mesh, const std::vector<int32_t>& faces
     cur = nxt;
     if (cur == 0 && step + 1 < k) return false;  // more than one boundary cycle
   }
-  if (cur != 0) return false;
+  return cur == 0;
+}
+
+void clear_void(VoidRegion& out) {
+  out.interior.clear();
+  out.ring.clear();
+  out.outside.clear();
+  out.inner_normal.clear();
+  out.closed = true;
+}
+
+}  // namespace
+
+bool build_closed_void(const CornerMesh& mesh, const std::vector<int32_t>& faces, VoidRegion& out) {
+  out.faces = faces;
+  clear_void(out);
+  auto in_set = [&](int32_t t) { return std::find(faces.begin(), faces.end(), t) != faces.end(); };
+
+  thread_local std::vector<RingEdgeUse> edges;  // scratch: no allocation per call
+  edges.clear();
+  for (int32_t t : faces) {
+    Vec3 n = face_normal(mesh, t);
+    for (int k = 0; k < 3; ++k) {
+      int32_t c = 3 * t + k, o = mesh.O[c];
+      if (o < 0 || !in_set(CornerMesh::face_of(o)))
+        edges.push_back({mesh.V[CornerMesh::next(c)], mesh.V[CornerMesh::prev(c)], o, n});
+    }
+  }
+  if (!walk_ring(edges, out)) return false;
+  const std::size_t k = edges.size();
 
   for (int32_t t : faces)
     for (int j = 0; j < 3; ++j) {
@@ -86,6 +104,47 @@ bool build_closed_void(const CornerMesh& mesh, const std::vector<int32_t>& faces
     int32_t after = mesh.valence(b, removed + 1) - removed + 2;
     if (after < 3 && !mesh.is_boundary_vertex(b)) return false;
   }
+  return true;
+}
+
+bool build_star_void(const CornerMesh& mesh, int32_t v, VoidRegion& out) {
+  thread_local std::vector<int32_t> corners;  // scratch: no allocation per call
+  mesh.corners_around(v, corners);
+  out.faces.clear();
+  for (int32_t c : corners) out.faces.push_back(CornerMesh::face_of(c));
+  // Each star triangle's edge across from v is on the ring; its other two
+  // edges join it to the next triangles round v. Where the star is not
+  // that plain (v on the boundary, a triangle twice, a ring edge whose
+  // outside triangle is in the star too) the general builder decides.
+  const std::size_t k = corners.size();
+  bool plain = k >= 3;
+  for (std::size_t i = 0; i < k && plain; ++i) {
+    const int32_t c = corners[i];
+    plain = mesh.O[CornerMesh::next(c)] >= 0 && mesh.O[CornerMesh::prev(c)] >= 0;
+    const int32_t o = mesh.O[c];
+    for (std::size_t j = 0; j < k && plain; ++j)
+      plain = (j <= i || out.faces[j] != out.faces[i]) && (o < 0 || CornerMesh::face_of(o) != out.faces[j]);
+  }
+  if (!plain) {
+    thread_local std::vector<int32_t> star;
+    star = out.faces;
+    return build_closed_void(mesh, star, out);
+  }
+  clear_void(out);
+  // The general builder's boundary edges, in the same order: one per
+  // triangle, in star order.
+  thread_local std::vector<RingEdgeUse> edges;
+  edges.clear();
+  for (std::size_t i = 0; i < k; ++i) {
+    const int32_t c = corners[i];
+    edges.push_back({mesh.V[CornerMesh::next(c)], mesh.V[CornerMesh::prev(c)], mesh.O[c], face_normal(mesh, out.faces[i])});
+  }
+  if (!walk_ring(edges, out)) return false;
+  // v is the one vertex inside, and the count of a disk holds. A ring
+  // vertex keeps its valence, which is at least 3: its two ring
+  // neighbours differ (a simple ring of 3 or more) and so do its two
+  // triangles with v, so round an interior vertex there is a third.
+  out.interior.push_back(v);
   return true;
 }
 

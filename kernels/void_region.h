@@ -39,6 +39,11 @@ void edge_star(const CornerMesh& mesh, int32_t u, int32_t v, std::vector<int32_t
 // with fewer than three triangles.
 bool build_closed_void(const CornerMesh& mesh, const std::vector<int32_t>& faces, VoidRegion& out);
 
+// The closed void of an interior vertex's star: what build_closed_void
+// gives for vertex_star(v), without its general searches (relocation asks
+// for one per attempt).
+bool build_star_void(const CornerMesh& mesh, int32_t v, VoidRegion& out);
+
 // The open fan of a mesh-boundary vertex v; false when v is not on the boundary.
 bool build_boundary_fan(const CornerMesh& mesh, int32_t v, VoidRegion& out);
 

@@ -2,9 +2,13 @@
 // diametral-sphere and slab primitives), exclusion of whole sub-triangles,
 // closest points, and the counter-based random stream.
 #include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "engine/remesher.h"
+#include "engine/schedule.h"
+#include "generate/implicit_shapes.h"
 #include "io/read_mesh.h"
 #include "kernels/dart_sampler.h"
 #include "kernels/fan_constraints.h"
@@ -463,5 +467,69 @@ TEST_CASE("predicates: the dart sampler's piece searches are std::upper_bound", 
         CHECK(found[j] == pieces_at_or_below(cumulative, probes[k + j]));
       }
     }
+  }
+}
+
+namespace {
+// build_star_void(v) against build_closed_void(vertex_star(v)), field by
+// field and bit for bit, for every vertex of `mesh` alive.
+int64_t check_star_voids_agree(const CornerMesh& mesh) {
+  int64_t built = 0;
+  for (int32_t v = 0; v < mesh.vertex_slots(); ++v) {
+    if (!mesh.vertex_alive(v)) continue;
+    std::vector<int32_t> star;
+    vertex_star(mesh, v, star);
+    VoidRegion general, fast;
+    const bool general_ok = build_closed_void(mesh, star, general);
+    const bool fast_ok = build_star_void(mesh, v, fast);
+    REQUIRE(fast_ok == general_ok);
+    if (!general_ok) continue;
+    ++built;
+    REQUIRE(fast.faces == general.faces);
+    REQUIRE(fast.interior == general.interior);
+    REQUIRE(fast.ring == general.ring);
+    REQUIRE(fast.outside == general.outside);
+    REQUIRE(fast.closed == general.closed);
+    REQUIRE(fast.inner_normal.size() == general.inner_normal.size());
+    for (std::size_t i = 0; i < fast.inner_normal.size(); ++i) {
+      REQUIRE(fast.inner_normal[i].x == general.inner_normal[i].x);
+      REQUIRE(fast.inner_normal[i].y == general.inner_normal[i].y);
+      REQUIRE(fast.inner_normal[i].z == general.inner_normal[i].z);
+    }
+  }
+  return built;
+}
+}  // namespace
+
+TEST_CASE("predicates: a vertex star's void is the general builder's void", "[predicates]") {
+  SECTION("a lattice with a boundary, the cube (valence 3 to 6), the femur") {
+    const CornerMesh lattice = CornerMesh::from_flat(test::triangle_lattice(6, 7));
+    // Every vertex: a boundary vertex's star is a void too, with the vertex
+    // on its ring (the general builder decides those).
+    CHECK(check_star_voids_agree(lattice) == 6 * 7);
+    const CornerMesh cube = CornerMesh::from_flat(test::unit_cube());
+    CHECK(check_star_voids_agree(cube) == 8);
+    const CornerMesh femur = CornerMesh::from_flat(read_mesh(test::bundled("dr_femur.obj")));
+    CHECK(check_star_voids_agree(femur) > 1000);
+  }
+  SECTION("stars the engine made: a remeshed marching-cubes gyroid, reused slots included") {
+    RemeshOptions options;
+    options.quiet = true;
+    options.threads = 1;
+    Remesher remesher(generate::isosurface(generate::Shape::GyroidBall, 24, 3), options);
+    FixedSchedule schedule;
+    remesher.run(schedule);
+    CHECK(check_star_voids_agree(remesher.mesh()) > 1000);
+  }
+  SECTION("not a plain star: a pillow of two triangles, a tetrahedron") {
+    FlatMesh pillow;
+    for (int v = 0; v < 3; ++v) pillow.add_vertex(v == 1, v == 2, 0);
+    pillow.add_face(0, 1, 2);
+    pillow.add_face(0, 2, 1);
+    CHECK(check_star_voids_agree(CornerMesh::from_flat(pillow)) == 0);  // two triangles round each vertex
+    FlatMesh tetrahedron;
+    for (int v = 0; v < 4; ++v) tetrahedron.add_vertex(v == 1, v == 2, v == 3);
+    for (const auto& f : {std::array<int, 3>{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}) tetrahedron.add_face(f[0], f[1], f[2]);
+    CHECK(check_star_voids_agree(CornerMesh::from_flat(tetrahedron)) == 4);
   }
 }
