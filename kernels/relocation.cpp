@@ -47,6 +47,31 @@ double outside_smallest_angle_cosine(const CornerMesh& mesh, const VoidRegion& r
   return largest;
 }
 
+// The closest surface point to a ring's centre, the first candidate of a
+// relocation without a preference. The last few asked on this thread are
+// remembered: a vertex whose strict relocation failed is retried at once in
+// the improving mode, with the same ring. A function of its arguments and
+// the surface, so the same with or without the memory.
+Vec3 ring_seed(const SurfaceIndex& surface, Vec3 center, double radius) {
+  struct Asked {
+    uint64_t surface = 0;  // SurfaceIndex::serial(); 0 for none
+    Vec3 center, seed;
+    double radius = -1;
+  };
+  constexpr int kRemembered = 4;  // the three vertices of a triangle, and one more
+  thread_local Asked asked[kRemembered];
+  thread_local int next_slot = 0;
+  for (const Asked& a : asked)
+    if (a.surface == surface.serial() && a.radius == radius && a.center.x == center.x && a.center.y == center.y &&
+        a.center.z == center.z)
+      return a.seed;
+  Asked& a = asked[next_slot];
+  next_slot = (next_slot + 1) % kRemembered;
+  // The ring lies on the surface, within `radius` of its centre.
+  a = {surface.serial(), center, surface.closest_point(center, radius).point, radius};
+  return a.seed;
+}
+
 // The void of an interior vertex: its star, with v the only vertex inside.
 bool interior_star_void(const CornerMesh& mesh, int32_t v, VoidRegion& region) {
   return build_star_void(mesh, v, region) && region.interior.size() == 1;
@@ -131,8 +156,7 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
   }
   seeds.clear();
   if (!preference) {
-    // The ring lies on the surface, within fan.radius() of its centre.
-    const Vec3 seed = ctx.surface.closest_point(fan.center(), fan.radius()).point;
+    const Vec3 seed = ring_seed(ctx.surface, fan.center(), fan.radius());
     // A strict seed whose smallest angle is no smaller than that of the
     // triangles around the void is taken as it is: the darts would only
     // raise an angle that is not the neighbourhood's smallest, and they
