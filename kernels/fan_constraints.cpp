@@ -64,15 +64,35 @@ FanConstraints::FanConstraints(const CornerMesh& mesh, const VoidRegion& region,
 
   // What the removed triangles were like matters only to the relaxed modes.
   if (mode_ == AcceptMode::Strict) return;
+  // Their largest angle by atan2, as triangle_angles gives it, but only at
+  // corners whose cosine comes within kSlack of the smallest: any other
+  // angle is smaller by far more than the rounding of either, so the
+  // maximum is the same, with about one atan2 instead of three a triangle
+  // (they were a tenth of a relaxed fan's cost). As the report's extremes.
+  constexpr double kSlack = 1e-9;
+  struct Corner {
+    Vec3 u, v;
+    double cosine;
+  };
+  thread_local std::vector<Corner> corners;
+  corners.clear();
+  double smallest = 1.0;
+  bool all_numbers = true;
   for (int32_t t : region.faces) {
     Vec3 p[3];
     for (int k = 0; k < 3; ++k) p[k] = position(mesh, mesh.V[3 * t + k]);
-    double ang[3];
-    triangle_angles(p[0], p[1], p[2], ang);
-    double mx = std::max({ang[0], ang[1], ang[2]});
-    old_max_angle_ = std::max(old_max_angle_, mx);
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
+      const double cosine = dot(u, v) / std::sqrt(norm2(u) * norm2(v));
+      all_numbers = all_numbers && !std::isnan(cosine);  // NaN: a side of no length; atan2 decides
+      smallest = std::min(smallest, cosine);
+      corners.push_back({u, v, cosine});
+    }
     if (is_bad_triangle(p[0], p[1], p[2], cos_degrees(bounds_.max_angle))) ++old_obtuse_;
   }
+  for (const Corner& c : corners)
+    if (!all_numbers || c.cosine <= smallest + kSlack)
+      old_max_angle_ = std::max(old_max_angle_, std::atan2(norm(cross(c.u, c.v)), dot(c.u, c.v)) / kDegree);
 }
 
 bool FanConstraints::obtuse_by_sign(Vec3 p, int32_t allowed) const {
