@@ -82,7 +82,11 @@ class FanConstraints {
   // edge's diametral ball. When no new triangle may be obtuse every
   // acceptable point survives these cuts, so false proves the void hopeless
   // before any dart. See fan_slab_clip.cpp.
-  bool may_hold_apex(const SampleDomain& domain) const;
+  // A piece left inside several balls together (none alone) has no
+  // acceptable point either (ball_cover.h). `witness`, when given, gets a
+  // point of the last piece outside every ball when that decided: a corner
+  // of the room, on its edge (not acceptable itself, but the room is there).
+  bool may_hold_apex(const SampleDomain& domain, Vec3* witness = nullptr) const;
   bool can_rule_out() const { return allowed_obtuse() <= 0 && bounds_.max_angle <= 90.0; }
   // can_rule_out() of a Strict fan, known before it is built (none of its
   // new triangles may be obtuse, whatever the removed ones were).

@@ -11,17 +11,21 @@
 //    removed one's): a wedge around the edge's line, two half-spaces when
 //    fold_angle is below 90 degrees;
 //  - and the apex angle: a piece left wholly inside one edge's diametral
-//    ball (a convex set) has no acceptable point either.
+//    ball (a convex set), or inside several of them together, has no
+//    acceptable point either.
 //
 // Only the verdict is used, not the clipped pieces: sampling on them lands
 // many more darts in acceptable places (each sample then picks the best of
 // more acceptable darts), but on marching-cubes meshes that shifted the
 // operators' balance (more injections, fewer ejections) and left long tails
-// of survivors: 11-13 rounds became 59-100 on a 100k sphere.
+// of survivors: 11-13 rounds became 59-100 on a 100k sphere. The one point
+// the cover test finds outside every ball is handed back, for a relocation
+// whose darts all missed a sliver of room to try right about it.
 #include <algorithm>
 #include <cmath>
 #include <utility>
 
+#include "kernels/ball_cover.h"
 #include "kernels/fan_constraints.h"
 #include "kernels/halfspace_program.h"
 
@@ -62,10 +66,23 @@ void clip_polygon(const Polygon& in, Vec3 origin, Vec3 dir, Polygon& out) {
 }  // namespace
 
 bool FanConstraints::fold_wedges(std::vector<Vec3>& wedge) const {
-  // From the cosine the exact test uses, so the two cannot disagree.
-  const double fold = std::acos(std::clamp(bounds_.cos_fold, -1.0, 1.0)) / kDegree + kWedgeSlack;
-  if (!(fold < 90.0)) return false;
-  const double s = std::sin(fold * kDegree), c = std::cos(fold * kDegree);
+  // From the cosine the exact test uses, so the two cannot disagree. The
+  // bound changes only with the effort, so its arc cosine, sine and cosine
+  // are kept for the last bound this thread asked about (a relocation asks
+  // twice, for its two verdicts).
+  struct Opening {
+    double cos_fold = 2.0;  // none yet
+    double fold = 0, s = 0, c = 0;
+  };
+  thread_local Opening last;
+  if (last.cos_fold != bounds_.cos_fold) {
+    last.cos_fold = bounds_.cos_fold;
+    last.fold = std::acos(std::clamp(bounds_.cos_fold, -1.0, 1.0)) / kDegree + kWedgeSlack;
+    last.s = std::sin(last.fold * kDegree);
+    last.c = std::cos(last.fold * kDegree);
+  }
+  if (!(last.fold < 90.0)) return false;
+  const double s = last.s, c = last.c;
   wedge.resize(2 * static_cast<std::size_t>(m_));
   for (int32_t i = 0; i < m_; ++i) {
     const RingEdge& g = edges_[i];
@@ -81,7 +98,7 @@ bool FanConstraints::fold_wedges(std::vector<Vec3>& wedge) const {
   return true;
 }
 
-bool FanConstraints::may_hold_apex(const SampleDomain& domain) const {
+bool FanConstraints::may_hold_apex(const SampleDomain& domain, Vec3* witness) const {
   if (domain.arity != 3) return true;
   if (4 * m_ + 3 > kMaxPolygon) return true;  // no verdict: let the darts decide
   thread_local Polygon buffers[2];  // not on the stack: Vec3 zero-initialises
@@ -94,6 +111,8 @@ bool FanConstraints::may_hold_apex(const SampleDomain& domain) const {
   double ring_size2 = 0;  // the longest ring edge, squared
   for (int32_t i = 0; i < m_; ++i) ring_size2 = std::max(ring_size2, edges_[i].len2);
   int32_t last_cut = 0;  // the edge that emptied the last triangle empties most others too
+  thread_local std::vector<Ball> balls;  // the ring edges' diametral balls, once a piece needs them
+  balls.clear();
   auto clip = [](Polygon*& polygon, Polygon*& scratch, Vec3 origin, Vec3 dir) {
     bool inside = true;
     for (int k = 0; k < polygon->n && inside; ++k) inside = dot(polygon->p[k] - origin, dir) >= 0;
@@ -134,7 +153,15 @@ bool FanConstraints::may_hold_apex(const SampleDomain& domain) const {
       for (int k = 0; k < polygon->n && inside; ++k) inside = dot(g.a - polygon->p[k], g.b - polygon->p[k]) < 0;
       in_some_ball = inside;
     }
-    if (!in_some_ball) return true;
+    if (in_some_ball) continue;
+    // Or inside several together (ball_cover.h).
+    if (balls.empty())
+      for (int32_t i = 0; i < m_; ++i) balls.push_back({0.5 * (edges_[i].a + edges_[i].b), 0.25 * edges_[i].len2});
+    const Vec3* q = &domain.points[3 * t];
+    const Vec3 plane = cross(q[1] - q[0], q[2] - q[0]);
+    const double plane_length = norm(plane);
+    if (!(plane_length > 0) || !polygon_covered_by_balls(polygon->p, polygon->n, (1.0 / plane_length) * plane, balls, witness))
+      return true;
   }
   return false;
 }

@@ -10,6 +10,7 @@
 #include "engine/schedule.h"
 #include "generate/implicit_shapes.h"
 #include "io/read_mesh.h"
+#include "kernels/ball_cover.h"
 #include "kernels/dart_sampler.h"
 #include "kernels/fan_constraints.h"
 #include "kernels/random_stream.h"
@@ -532,4 +533,59 @@ TEST_CASE("predicates: a vertex star's void is the general builder's void", "[pr
     for (const auto& f : {std::array<int, 3>{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}) tetrahedron.add_face(f[0], f[1], f[2]);
     CHECK(check_star_voids_agree(CornerMesh::from_flat(tetrahedron)) == 4);
   }
+}
+
+TEST_CASE("predicates: a polygon covered by several balls together, and not", "[predicates]") {
+  const Vec3 square[4] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  const Vec3 up{0, 0, 1};
+  auto corner_balls = [&](double radius, double height) {
+    std::vector<Ball> balls;
+    for (const Vec3& c : square) balls.push_back({c + Vec3{0, 0, height}, radius * radius + height * height});
+    return balls;
+  };
+  // Radius 0.75 about each corner: the centre is 0.707 from all four, an
+  // edge's midpoint 0.5 from two; no ball alone holds the square.
+  CHECK(polygon_covered_by_balls(square, 4, up, corner_balls(0.75, 0)));
+  // Radius 0.7: the centre is left out.
+  CHECK_FALSE(polygon_covered_by_balls(square, 4, up, corner_balls(0.7, 0)));
+  // Balls centred off the plane cut it in the same disks.
+  CHECK(polygon_covered_by_balls(square, 4, up, corner_balls(0.75, 0.3)));
+  CHECK_FALSE(polygon_covered_by_balls(square, 4, up, corner_balls(0.7, -0.3)));
+  // Three of the four leave the corner of the fourth.
+  std::vector<Ball> three = corner_balls(0.75, 0);
+  three.pop_back();
+  CHECK_FALSE(polygon_covered_by_balls(square, 4, up, three));
+  // A ball that does not reach the plane covers nothing.
+  CHECK_FALSE(polygon_covered_by_balls(square, 4, up, {{{0.5, 0.5, 2.0}, 1.0}}));
+
+  // Sound on random triangles and balls: when it says covered, no sampled
+  // point of the triangle is outside every ball.
+  RandomStream rng(5, 9);
+  int said_covered = 0, said_not = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    Vec3 tri[3];
+    for (Vec3& p : tri) p = {rng.uniform(), rng.uniform(), 0.2 * rng.uniform()};
+    const Vec3 plane = cross(tri[1] - tri[0], tri[2] - tri[0]);
+    if (!(norm(plane) > 1e-3)) continue;
+    std::vector<Ball> balls;
+    const int count = 2 + static_cast<int>(rng.next() % 6);
+    for (int k = 0; k < count; ++k) {
+      const double r = 0.2 + 0.5 * rng.uniform();
+      balls.push_back({{rng.uniform(), rng.uniform(), 0.2 * rng.uniform()}, r * r});
+    }
+    if (!polygon_covered_by_balls(tri, 3, (1.0 / norm(plane)) * plane, balls)) {
+      ++said_not;
+      continue;
+    }
+    ++said_covered;
+    for (double u = 0; u <= 1; u += 0.02)
+      for (double v = 0; u + v <= 1; v += 0.02) {
+        const Vec3 p = tri[0] + u * (tri[1] - tri[0]) + v * (tri[2] - tri[0]);
+        bool inside = false;
+        for (const Ball& b : balls) inside = inside || norm2(p - b.center) < b.radius2;
+        REQUIRE(inside);
+      }
+  }
+  CHECK(said_covered > 100);
+  CHECK(said_not > 100);
 }
