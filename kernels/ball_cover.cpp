@@ -28,8 +28,7 @@ struct Disk {
 
 }  // namespace
 
-bool polygon_covered_by_balls(const Vec3* poly, int n, Vec3 normal, const std::vector<Ball>& balls,
-                              Vec3* uncovered) {
+bool polygon_covered_by_balls(const Vec3* poly, int n, Vec3 normal, const std::vector<Ball>& balls) {
   if (n < 3) return false;
   thread_local std::vector<Disk> disks;  // scratch: no allocation per call
   disks.clear();
@@ -45,7 +44,6 @@ bool polygon_covered_by_balls(const Vec3* poly, int n, Vec3 normal, const std::v
   auto covered = [&](Vec3 p) {
     for (const Disk& k : disks)
       if (norm2(p - k.center) < k.covers2) return true;
-    if (uncovered) *uncovered = p;
     return false;
   };
   // The polygon's corners first: a void with room for an apex usually has

@@ -27,8 +27,6 @@ struct Ball {
 // order, in the plane through them with unit normal `normal`) lies inside
 // some ball, by a relative margin far above rounding: then no point of the
 // polygon is outside every ball. False says nothing.
-// `uncovered`, when given, gets the candidate found outside every ball.
-bool polygon_covered_by_balls(const Vec3* poly, int n, Vec3 normal, const std::vector<Ball>& balls,
-                              Vec3* uncovered = nullptr);
+bool polygon_covered_by_balls(const Vec3* poly, int n, Vec3 normal, const std::vector<Ball>& balls);
 
 }  // namespace ninety

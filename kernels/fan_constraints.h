@@ -83,10 +83,8 @@ class FanConstraints {
   // acceptable point survives these cuts, so false proves the void hopeless
   // before any dart. See fan_slab_clip.cpp.
   // A piece left inside several balls together (none alone) has no
-  // acceptable point either (ball_cover.h). `witness`, when given, gets a
-  // point of the last piece outside every ball when that decided: a corner
-  // of the room, on its edge (not acceptable itself, but the room is there).
-  bool may_hold_apex(const SampleDomain& domain, Vec3* witness = nullptr) const;
+  // acceptable point either (ball_cover.h).
+  bool may_hold_apex(const SampleDomain& domain) const;
   bool can_rule_out() const { return allowed_obtuse() <= 0 && bounds_.max_angle <= 90.0; }
   // can_rule_out() of a Strict fan, known before it is built (none of its
   // new triangles may be obtuse, whatever the removed ones were).

@@ -18,9 +18,11 @@
 // many more darts in acceptable places (each sample then picks the best of
 // more acceptable darts), but on marching-cubes meshes that shifted the
 // operators' balance (more injections, fewer ejections) and left long tails
-// of survivors: 11-13 rounds became 59-100 on a 100k sphere. The one point
-// the cover test finds outside every ball is handed back, for a relocation
-// whose darts all missed a sliver of room to try right about it.
+// of survivors: 11-13 rounds became 59-100 on a 100k sphere. Darts thrown
+// about the one point the cover test finds outside every ball did the same
+// on a smaller scale: the first relocation pass of a 100k sphere took 1.55 s
+// instead of 2.1 s, but a 100k hemisphere kept a triangle in 3 of 6 engine
+// seeds instead of 1.
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -98,7 +100,7 @@ bool FanConstraints::fold_wedges(std::vector<Vec3>& wedge) const {
   return true;
 }
 
-bool FanConstraints::may_hold_apex(const SampleDomain& domain, Vec3* witness) const {
+bool FanConstraints::may_hold_apex(const SampleDomain& domain) const {
   if (domain.arity != 3) return true;
   if (4 * m_ + 3 > kMaxPolygon) return true;  // no verdict: let the darts decide
   thread_local Polygon buffers[2];  // not on the stack: Vec3 zero-initialises
@@ -160,7 +162,7 @@ bool FanConstraints::may_hold_apex(const SampleDomain& domain, Vec3* witness) co
     const Vec3* q = &domain.points[3 * t];
     const Vec3 plane = cross(q[1] - q[0], q[2] - q[0]);
     const double plane_length = norm(plane);
-    if (!(plane_length > 0) || !polygon_covered_by_balls(polygon->p, polygon->n, (1.0 / plane_length) * plane, balls, witness))
+    if (!(plane_length > 0) || !polygon_covered_by_balls(polygon->p, polygon->n, (1.0 / plane_length) * plane, balls))
       return true;
   }
   return false;

@@ -4,7 +4,8 @@
 // boundary neighbours, and a boundary corner never moves. An interior
 // vertex's first candidate is its ring's centroid projected on the surface;
 // in strict mode it is taken without darts when its star's smallest angle
-// is at least that of the triangles around the star.
+// is at least that of the triangles around the star. A star proven to have
+// no apex gets no dart.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -19,12 +20,6 @@ namespace ninety {
 namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
-// Half the side of the cube about may_hold_apex's witness where a relocation
-// whose darts all failed throws its last ones, relative to the star's
-// radius. On a 100k marching-cubes sphere the first relocation pass then
-// leaves 2,600 obtuse triangles instead of 3,000 in 1.55 s instead of
-// 2.1 s; 0.005 to 0.05 did as well within the noise.
-constexpr double kWitnessCube = 0.01;
 
 // The preference's value where the fan accepts p, else -infinity. The
 // preference is asked first: a point it refuses (an attractor's pull that
@@ -184,8 +179,7 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
     seeds.push_back(seed);
   }
   surface_domain(ctx.surface, fan.center(), fan.radius(), fan.mean_normal(), domain);
-  Vec3 witness{std::nan(""), 0, 0};
-  if (fan.can_rule_out() && !fan.may_hold_apex(domain, &witness)) {
+  if (fan.can_rule_out() && !fan.may_hold_apex(domain)) {
     HopelessStarMemo::remember(v, star, ctx.bounds.cos_fold);
     return false;
   }
@@ -203,18 +197,6 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
   }
   if (!r.found) {
     r = throw_darts(domain, seeds, rest, rng, score, fan.pruner());
-    ctx.darts += r.darts;
-  }
-  // The room may be a sliver the darts all missed: may_hold_apex found a
-  // point of the slabs outside every ball (a corner of that room, on its
-  // edge, so not acceptable itself); two more levels of darts go to the
-  // surface right about it.
-  if (!r.found && !preference && !std::isnan(witness.x)) {
-    thread_local SampleDomain near;
-    clip_to_cube(domain, witness, kWitnessCube * fan.radius(), near);
-    SamplerOptions about = ctx.sampler;
-    about.levels = 1;
-    r = throw_darts(near, {}, about, rng, score, fan.pruner());
     ctx.darts += r.darts;
   }
   if (!r.found) return false;
