@@ -13,6 +13,7 @@
 #include "kernels/boundary_path.h"
 #include "kernels/hopeless_star_memo.h"
 #include "kernels/operator.h"
+#include "kernels/recent_answers.h"
 #include "kernels/surface_domain.h"
 
 namespace ninety {
@@ -49,28 +50,14 @@ double outside_smallest_angle_cosine(const CornerMesh& mesh, const VoidRegion& r
 }
 
 // The closest surface point to a ring's centre, the first candidate of a
-// relocation without a preference. The last few asked on this thread are
-// remembered: a vertex whose strict relocation failed is retried at once in
-// the improving mode, with the same ring. A function of its arguments and
-// the surface, so the same with or without the memory.
+// relocation without a preference; a repeat (the improving retry of the
+// same vertex) is answered from the last few of this thread.
 Vec3 ring_seed(const SurfaceIndex& surface, Vec3 center, double radius) {
-  struct Asked {
-    uint64_t surface = 0;  // SurfaceIndex::serial(); 0 for none
-    Vec3 center, seed;
-    double radius = -1;
-  };
-  constexpr int kRemembered = 4;  // the three vertices of a triangle, and one more
-  thread_local Asked asked[kRemembered];
-  thread_local int next_slot = 0;
-  for (const Asked& a : asked)
-    if (a.surface == surface.serial() && a.radius == radius && a.center.x == center.x && a.center.y == center.y &&
-        a.center.z == center.z)
-      return a.seed;
-  Asked& a = asked[next_slot];
-  next_slot = (next_slot + 1) % kRemembered;
+  thread_local RecentAnswers<Vec3, 4> recent;  // the three vertices of a triangle, and one more
+  const SurfaceQuestion question{surface.serial(), center, radius, Vec3{}};
+  if (const Vec3* known = recent.find(question)) return *known;
   // The ring lies on the surface, within `radius` of its centre.
-  a = {surface.serial(), center, surface.closest_point(center, radius).point, radius};
-  return a.seed;
+  return recent.remember(question) = surface.closest_point(center, radius).point;
 }
 
 // The void of an interior vertex: its star, with v the only vertex inside.

@@ -3,36 +3,19 @@
 
 #include <algorithm>
 
+#include "kernels/recent_answers.h"
+
 namespace ninety {
 
-namespace {
-
-// The last few domains this thread made. An attempt asks again for the same
-// void: the improving retry of a vertex whose strict relocation failed (the
-// mesh is as it was), and the same vertex from the next bad triangle. The
-// domain is a function of its arguments and the surface, so a repeat is
-// answered by a copy, the same with or without the cache.
-struct RecentDomain {
-  uint64_t surface = 0;  // SurfaceIndex::serial(); 0 for none
-  Vec3 center, mean_normal;
-  double radius = -1;
-  SampleDomain domain;
-};
-constexpr int kRecent = 4;
-
-bool same(Vec3 a, Vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
-
-}  // namespace
-
 void surface_domain(const SurfaceIndex& surface, Vec3 center, double radius, Vec3 mean_normal, SampleDomain& out) {
-  thread_local RecentDomain recent[kRecent];
-  thread_local int next_slot = 0;
-  for (const RecentDomain& r : recent)
-    if (r.surface == surface.serial() && r.radius == radius && same(r.center, center) && same(r.mean_normal, mean_normal)) {
-      out.arity = r.domain.arity;
-      out.points = r.domain.points;
-      return;
-    }
+  // A repeat is answered by a copy of the domain made before (recent_answers.h).
+  thread_local RecentAnswers<SampleDomain, 4> recent;
+  const SurfaceQuestion question{surface.serial(), center, radius, mean_normal};
+  if (const SampleDomain* known = recent.find(question)) {
+    out.arity = known->arity;
+    out.points = known->points;
+    return;
+  }
   thread_local std::vector<int32_t> near;  // scratch: no allocation per call
   near.clear();
   surface.triangles_near(center, radius, near);
@@ -55,14 +38,9 @@ void surface_domain(const SurfaceIndex& surface, Vec3 center, double radius, Vec
   out.clear();
   out.points.reserve(3 * near.size());
   for (int32_t t : near) out.points.insert(out.points.end(), {surface.corner(t, 0), surface.corner(t, 1), surface.corner(t, 2)});
-  RecentDomain& r = recent[next_slot];
-  next_slot = (next_slot + 1) % kRecent;
-  r.surface = surface.serial();
-  r.center = center;
-  r.mean_normal = mean_normal;
-  r.radius = radius;
-  r.domain.arity = out.arity;
-  r.domain.points = out.points;
+  SampleDomain& kept = recent.remember(question);
+  kept.arity = out.arity;
+  kept.points = out.points;
 }
 
 void clip_to_cube(const SampleDomain& domain, Vec3 center, double half, SampleDomain& out) {
