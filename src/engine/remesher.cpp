@@ -152,20 +152,25 @@ Remesher::Remesher(FlatMesh input, const RemeshOptions& options)
                                 : std::make_unique<tbb::task_arena>();
   // Both are built from the input in Morton order (neighbours in space near
   // in memory; see mesh/spatial_reorder.h), and input_order_ keeps the way
-  // back for result(). The surface index (mostly Embree's BVH build) and the
+  // back for result(). The surface's triangle BVH (Embree's build) and the
   // corner table do not depend on each other: built side by side, on the
   // run's threads (a loop of two, whose guarantees the TSan build states;
-  // scripts/tsan/).
+  // scripts/tsan/). The input's edge buckets, made once for the corner
+  // table, then give the surface its boundary.
   arena_->execute([&] {
     SpatialReorder slots = spatially_reorder(input);
     input_order_.vertices = std::move(slots.vertex_slot);
     input_order_.faces = std::move(slots.face_slot);
+    EdgeBuckets buckets;
     tbb::parallel_for(0, 2, [&](int part) {
-      if (part == 0)
-        surface_ = std::make_unique<SurfaceIndex>(input);
-      else
-        mesh_ = CornerMesh::from_flat(input);
+      if (part == 0) {
+        surface_ = std::make_unique<SurfaceIndex>(input, SurfaceIndex::BoundaryLater{});
+      } else {
+        buckets = bucket_edges(input.faces, input.num_vertices());
+        mesh_ = CornerMesh::from_flat(input, buckets);
+      }
     });
+    surface_->index_boundary(input.faces, buckets);
   });
   input = FlatMesh{};  // held by mesh_ and surface_ now
   start_ = std::chrono::steady_clock::now();

@@ -11,7 +11,9 @@
 
 namespace ninety {
 
-CornerMesh CornerMesh::from_flat(const FlatMesh& mesh) {
+CornerMesh CornerMesh::from_flat(const FlatMesh& mesh) { return from_flat(mesh, bucket_edges(mesh.faces, mesh.num_vertices())); }
+
+CornerMesh CornerMesh::from_flat(const FlatMesh& mesh, const EdgeBuckets& buckets) {
   CornerMesh m;
   m.x = mesh.x;
   m.y = mesh.y;
@@ -23,7 +25,6 @@ CornerMesh CornerMesh::from_flat(const FlatMesh& mesh) {
 
   // Match each corner's facing edge (from, to) with a corner facing (to, from):
   // uses of one edge are neighbours in its bucket (mesh/edge_buckets.h).
-  const EdgeBuckets buckets = bucket_edges(m.V, m.x.size());
   // Each corner is in one bucket, so buckets pair in parallel.
   const std::size_t n_buckets = buckets.first.size() - 1;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_buckets, 4096), [&](const tbb::blocked_range<std::size_t>& range) {
@@ -53,34 +54,50 @@ CornerMesh CornerMesh::from_flat(const FlatMesh& mesh) {
 }
 
 FlatMesh CornerMesh::to_flat(const SlotOrder* order) const {
-  FlatMesh out;
+  // The numbering is one cheap serial walk (`order` first, then slot
+  // order, each element once); the copies it implies are independent and
+  // run in parallel. At a million triangles the copies were most of the
+  // time of writing the result.
   std::vector<int32_t> new_index(x.size(), -1);
-  const auto live = static_cast<std::size_t>(live_vertices());
-  out.x.reserve(live);
-  out.y.reserve(live);
-  out.z.reserve(live);
-  auto add_vertex = [&](int32_t v) {
-    if (!vertex_alive(v) || new_index[v] >= 0) return;
-    new_index[v] = static_cast<int32_t>(out.x.size());
-    out.add_vertex(x[v], y[v], z[v]);
+  int32_t vertices = 0;
+  auto number_vertex = [&](int32_t v) {
+    if (vertex_alive(v) && new_index[v] < 0) new_index[v] = vertices++;
   };
   if (order)
-    for (int32_t v : order->vertices) add_vertex(v);
-  for (int32_t v = 0; v < vertex_slots(); ++v) add_vertex(v);
-  out.faces.reserve(static_cast<std::size_t>(live_faces_) * 3);
-  // Faces named in `order` are not listed again in slot order.
-  std::vector<uint8_t> listed(order ? V.size() / 3 : 0, 0);
-  auto add_face = [&](int32_t t) {
-    if (!face_alive(t)) return;
-    if (order) {
-      if (listed[static_cast<std::size_t>(t)]) return;
-      listed[static_cast<std::size_t>(t)] = 1;
+    for (int32_t v : order->vertices) number_vertex(v);
+  for (int32_t v = 0; v < vertex_slots(); ++v) number_vertex(v);
+  std::vector<int32_t> new_face(V.size() / 3, -1);
+  int32_t faces = 0;
+  auto number_face = [&](int32_t t) {
+    if (face_alive(t) && new_face[t] < 0) new_face[t] = faces++;
+  };
+  if (order)
+    for (int32_t t : order->faces) number_face(t);
+  for (int32_t t = 0; t < face_slots(); ++t) number_face(t);
+
+  FlatMesh out;
+  out.x.resize(static_cast<std::size_t>(vertices));
+  out.y.resize(static_cast<std::size_t>(vertices));
+  out.z.resize(static_cast<std::size_t>(vertices));
+  out.faces.resize(3 * static_cast<std::size_t>(faces));
+  constexpr std::size_t kGrain = 1 << 14;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, new_index.size(), kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t v = r.begin(); v < r.end(); ++v) {
+      const int32_t i = new_index[v];
+      if (i < 0) continue;
+      out.x[static_cast<std::size_t>(i)] = x[v];
+      out.y[static_cast<std::size_t>(i)] = y[v];
+      out.z[static_cast<std::size_t>(i)] = z[v];
     }
-    out.add_face(new_index[V[3 * t]], new_index[V[3 * t + 1]], new_index[V[3 * t + 2]]);
-  };
-  if (order)
-    for (int32_t t : order->faces) add_face(t);
-  for (int32_t t = 0; t < face_slots(); ++t) add_face(t);
+  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, new_face.size(), kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t t = r.begin(); t < r.end(); ++t) {
+      const int32_t f = new_face[t];
+      if (f < 0) continue;
+      for (std::size_t k = 0; k < 3; ++k)
+        out.faces[3 * static_cast<std::size_t>(f) + k] = new_index[static_cast<std::size_t>(V[3 * t + k])];
+    }
+  });
   return out;
 }
 

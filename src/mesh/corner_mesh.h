@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "mesh/edge_buckets.h"
 #include "mesh/flat_mesh.h"
 
 namespace ninety {
@@ -23,6 +24,8 @@ class CornerMesh {
   // Builds the corner table. The input must be an oriented manifold with
   // boundary (see validate_mesh); unreferenced vertices stay dead slots.
   static CornerMesh from_flat(const FlatMesh& mesh);
+  // The same, given bucket_edges(mesh.faces, mesh.num_vertices()).
+  static CornerMesh from_flat(const FlatMesh& mesh, const EdgeBuckets& buckets);
   // The order to list live slots in: the slots named here first, in this
   // order (each at most once; dead ones skipped), then every other live slot
   // in slot order.

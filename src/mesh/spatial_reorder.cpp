@@ -2,6 +2,7 @@
 #include "mesh/spatial_reorder.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <utility>
@@ -33,12 +34,13 @@ SpatialReorder spatially_reorder(FlatMesh& mesh) {
   });
   out.vertex_slot.resize(nv);
   {
-    // (key, index): sorted, equal keys keep their order.
+    // (key, index): sorted, equal keys keep their order. The pairs are
+    // distinct, so a parallel sort gives the one order a serial sort does.
     std::vector<std::pair<uint64_t, int32_t>> keyed(nv);
     tbb::parallel_for(std::size_t{0}, nv, [&](std::size_t i) {
       keyed[i] = {grid.key(mesh.x[i], mesh.y[i], mesh.z[i]), static_cast<int32_t>(i)};
     });
-    std::sort(keyed.begin(), keyed.end());
+    tbb::parallel_sort(keyed.begin(), keyed.end());
     tbb::parallel_for(std::size_t{0}, nv, [&](std::size_t j) {
       out.vertex_slot[static_cast<std::size_t>(keyed[j].second)] = static_cast<int32_t>(j);
     });

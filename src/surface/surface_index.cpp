@@ -94,7 +94,11 @@ RTCPointQuery make_query(Vec3 c, float radius) {
 
 }  // namespace
 
-SurfaceIndex::SurfaceIndex(const FlatMesh& input) : embree_(new Embree) {
+SurfaceIndex::SurfaceIndex(const FlatMesh& input) : SurfaceIndex(input, BoundaryLater{}) {
+  index_boundary(input.faces, bucket_edges(input.faces, input.num_vertices()));
+}
+
+SurfaceIndex::SurfaceIndex(const FlatMesh& input, BoundaryLater) : embree_(new Embree) {
   static std::atomic<uint64_t> serials{0};
   serial_ = ++serials;
   const std::size_t nv = input.num_vertices(), nf = input.num_faces();
@@ -147,10 +151,13 @@ SurfaceIndex::SurfaceIndex(const FlatMesh& input) : embree_(new Embree) {
   rtcReleaseGeometry(geom);
   rtcCommitScene(embree_->triangles);
   throw_on_error(dev, "building the triangle BVH");
+}
 
+void SurfaceIndex::index_boundary(const std::vector<int32_t>& faces, const EdgeBuckets& buckets) {
+  RTCDevice dev = embree_->device;
+  const std::size_t nv = buckets.first.size() - 1;
   // Boundary edges: edges used once, in the order of their (smaller, larger)
   // ends, oriented as in their face.
-  const EdgeBuckets buckets = bucket_edges(input.faces, nv);
   for (std::size_t v = 0; v < nv; ++v) {
     const uint64_t* first = buckets.edges.data() + buckets.first[v];
     const uint64_t* last = buckets.edges.data() + buckets.first[v + 1];
@@ -159,8 +166,8 @@ SurfaceIndex::SurfaceIndex(const FlatMesh& input) : embree_(new Embree) {
       while (j < last && EdgeBuckets::other_end(*j) == EdgeBuckets::other_end(*i)) ++j;
       if (j == i + 1) {
         const int32_t c = EdgeBuckets::corner(*i);
-        boundary_segments_.push_back(EdgeBuckets::from(input.faces, c));
-        boundary_segments_.push_back(EdgeBuckets::to(input.faces, c));
+        boundary_segments_.push_back(EdgeBuckets::from(faces, c));
+        boundary_segments_.push_back(EdgeBuckets::to(faces, c));
       }
       i = j;
     }

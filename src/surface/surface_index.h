@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "mesh/edge_buckets.h"
 #include "mesh/flat_mesh.h"
 #include "mesh/vec3.h"
 
@@ -16,6 +17,15 @@ namespace ninety {
 class SurfaceIndex {
  public:
   explicit SurfaceIndex(const FlatMesh& input);
+  // The triangles only, for a caller that has the input's edge buckets
+  // coming (CornerMesh::from_flat needs them too): it must then call
+  // index_boundary once, before any query. The triangle BVH is built
+  // meanwhile, instead of after the buckets.
+  struct BoundaryLater {};
+  SurfaceIndex(const FlatMesh& input, BoundaryLater);
+  // The boundary segments (edges used once) and their BVH, from the edge
+  // buckets of the input's faces (mesh/edge_buckets.h).
+  void index_boundary(const std::vector<int32_t>& faces, const EdgeBuckets& buckets);
   ~SurfaceIndex();
   SurfaceIndex(const SurfaceIndex&) = delete;
   SurfaceIndex& operator=(const SurfaceIndex&) = delete;
