@@ -191,8 +191,7 @@ void validate_mesh(const FlatMesh& mesh, const std::string& source,
   // (two edges parallel in floating point) also counts, as it would break
   // every angle-based pass downstream; it shows as a zero cross product.
   const double area_floor = kZeroAreaRelative * squared_bbox_diagonal(mesh);
-  Tally zero_area("zero-area faces", kFacesAndVertices);
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+  auto zero_area_face = [&](std::size_t f) {
     const std::size_t a = static_cast<std::size_t>(mesh.faces[3 * f]);
     const std::size_t b = static_cast<std::size_t>(mesh.faces[3 * f + 1]);
     const std::size_t c = static_cast<std::size_t>(mesh.faces[3 * f + 2]);
@@ -206,9 +205,20 @@ void validate_mesh(const FlatMesh& mesh, const std::string& source,
     const double at_b = squared_norm_of_cross(bcx, bcy, bcz, abx, aby, abz);
     const double at_c = squared_norm_of_cross(cax, cay, caz, bcx, bcy, bcz);
     const double area = 0.5 * std::sqrt(at_a);
-    if (area <= area_floor || at_a == 0 || at_b == 0 || at_c == 0)
-      zero_area.add([&] { return say.at(f) + say.face(f) + ": zero area"; });
-  }
+    return area <= area_floor || at_a == 0 || at_b == 0 || at_c == 0;
+  };
+  // As for the stars below: confirmed in parallel, and only a mesh with
+  // such a face is gone through again in order, to name the first ones.
+  std::atomic<bool> has_zero_area{false};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.num_faces(), 8192), [&](const tbb::blocked_range<std::size_t>& range) {
+    bool found = false;
+    for (std::size_t f = range.begin(); f < range.end() && !found; ++f) found = zero_area_face(f);
+    if (found) has_zero_area = true;
+  });
+  Tally zero_area("zero-area faces", kFacesAndVertices);
+  if (has_zero_area)
+    for (std::size_t f = 0; f < mesh.num_faces(); ++f)
+      if (zero_area_face(f)) zero_area.add([&] { return say.at(f) + say.face(f) + ": zero area"; });
   zero_area.throw_if_any();
 
   const VertexCorners adjacency = build_vertex_corners(mesh);
