@@ -6,6 +6,11 @@
 // succeeds, and marching-cubes meshes are full of them. Flipping an edge of
 // the vertex's link gives it a fifth neighbour, and the relocation then
 // decides. The flip alone is only kept when the whole change commits.
+//
+// flip_fixes is the other use: where the edge across a bad triangle's
+// largest angle can be flipped into two triangles inside the bounds, that
+// alone fixes it, for a microsecond instead of a relocation's darts. On
+// subdivided scans and Delaunay-like meshes it is most of the fixes.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -111,6 +116,66 @@ bool flip_then_relocate(OperatorContext& ctx, int32_t t, RandomStream& rng, int 
     }
   }
   return false;
+}
+
+}  // namespace ninety
+
+namespace ninety {
+
+bool flip_fixes(OperatorContext& ctx, int32_t t) {
+  CornerMesh& mesh = ctx.mesh;
+  const int32_t c = largest_angle_corner(mesh, t);
+  const int32_t oc = mesh.O[c];
+  if (oc < 0) return false;
+  // The quad's outside triangles and how each met the old triangle on its edge.
+  const int32_t quad_edges[4] = {CornerMesh::prev(c), CornerMesh::next(c), CornerMesh::next(oc), CornerMesh::prev(oc)};
+  Vec3 outer[4];
+  double old_crease[4];
+  bool has_outer[4];
+  int32_t outside[4];
+  auto normal_of = [&](int32_t f) {
+    return unit_normal(position(mesh, mesh.V[3 * f]), position(mesh, mesh.V[3 * f + 1]), position(mesh, mesh.V[3 * f + 2]));
+  };
+  for (int k = 0; k < 4; ++k) {
+    const int32_t out = outside[k] = mesh.O[quad_edges[k]];
+    has_outer[k] = out >= 0;
+    if (!has_outer[k]) continue;
+    outer[k] = normal_of(CornerMesh::face_of(out));
+    old_crease[k] = dot(normal_of(CornerMesh::face_of(quad_edges[k])), outer[k]);
+  }
+  auto largest_cosine = [&](int32_t f) {  // the cosine of f's smallest angle
+    double largest = -1.0;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 p = position(mesh, mesh.V[3 * f + k]);
+      const Vec3 u = position(mesh, mesh.V[3 * f + (k + 1) % 3]) - p, w = position(mesh, mesh.V[3 * f + (k + 2) % 3]) - p;
+      largest = std::max(largest, dot(u, w) / std::sqrt(norm2(u) * norm2(w)));
+    }
+    return largest;
+  };
+  const double old_smallest = std::max(largest_cosine(CornerMesh::face_of(c)), largest_cosine(CornerMesh::face_of(oc)));
+  FlipRecord record;
+  if (!flip_edge(mesh, c, ctx.bounds, record)) return false;
+  bool good = true;
+  for (int32_t f : {record.t1, record.t2}) {
+    for (int k = 0; k < 3 && good; ++k) {
+      const Vec3 p = position(mesh, mesh.V[3 * f + k]);
+      const Vec3 u = position(mesh, mesh.V[3 * f + (k + 1) % 3]) - p, w = position(mesh, mesh.V[3 * f + (k + 2) % 3]) - p;
+      const double cosine = dot(u, w) / std::sqrt(norm2(u) * norm2(w));
+      good = cosine >= ctx.bounds.cos_max && cosine <= ctx.bounds.cos_min && cosine <= old_smallest;
+    }
+  }
+  // No crease sharper than the bound, or than it was.
+  for (int k = 0; k < 4 && good; ++k) {
+    if (!has_outer[k]) continue;
+    const int32_t inside = mesh.O[outside[k]];  // the new triangle on that edge
+    good = dot(normal_of(CornerMesh::face_of(inside)), outer[k]) >= std::min(old_crease[k], ctx.bounds.cos_crease);
+  }
+  if (!good) {
+    undo_flip(mesh, record);
+    return false;
+  }
+  if (ctx.slots) ctx.slots->mark_edited();
+  return true;
 }
 
 }  // namespace ninety

@@ -28,4 +28,13 @@ bool flip_edge(CornerMesh& mesh, int32_t c, const AngleBounds& bounds, FlipRecor
 // Puts back exactly what flip_edge overwrote (undo flips newest first).
 void undo_flip(CornerMesh& mesh, const FlipRecord& record);
 
+struct OperatorContext;
+// Flips the edge across bad triangle t's largest angle when both new
+// triangles are within the bounds (as in Strict mode), their smallest angle
+// is no smaller than the two old triangles' (a Delaunay flip's property),
+// they fold against the old ones and crease against their outside
+// neighbours no more than allowed: a fix that moves no vertex and reads and
+// writes only t's one-ring. False leaves the mesh as it was.
+bool flip_fixes(OperatorContext& ctx, int32_t t);
+
 }  // namespace ninety

@@ -11,6 +11,7 @@
 
 #include "generate/implicit_shapes.h"
 #include "io/read_mesh.h"
+#include "kernels/edge_flip.h"
 #include "kernels/operator.h"
 #include "mesh/corner_mesh_integrity.h"
 #include "test_support.h"
@@ -519,6 +520,101 @@ TEST_CASE("operators: a failed flip-then-relocate or assisted relocation leaves 
     CHECK(before.same_as(b.mesh));
     CHECK_FALSE(assisted_relocation(ctx, t, 6, rng));
     CHECK(before.same_as(b.mesh));
+  }
+}
+
+// The 5 x 5 grid with vertex 8 pushed toward the diagonal 7-13 of its cell:
+// triangle (7, 8, 13) turns obtuse at 8, and the other diagonal, 8-12,
+// makes both triangles of the cell acute (smallest angle 45 degrees, from
+// 21.8 before).
+FlatMesh grid_with_a_flippable_cell() {
+  FlatMesh f = four_valent_centre_inside();
+  f.x[8] = 2.7;
+  f.y[8] = 1.3;
+  return f;
+}
+
+int32_t face_with(const CornerMesh& m, int32_t a, int32_t b, int32_t c) {
+  for (int32_t t = 0; t < m.face_slots(); ++t) {
+    if (!m.face_alive(t)) continue;
+    const std::array<int32_t, 3> v{m.V[3 * t], m.V[3 * t + 1], m.V[3 * t + 2]};
+    if (std::count(v.begin(), v.end(), a) + std::count(v.begin(), v.end(), b) + std::count(v.begin(), v.end(), c) == 3)
+      return t;
+  }
+  return -1;
+}
+
+TEST_CASE("operators: a flip across the obtuse angle fixes the triangle and moves no vertex", "[operators]") {
+  Bench b(grid_with_a_flippable_cell());
+  const int32_t t = face_with(b.mesh, 7, 8, 13);
+  REQUIRE(t >= 0);
+  REQUIRE(is_bad_triangle(position(b.mesh, 7), position(b.mesh, 8), position(b.mesh, 13), 0.0));
+  const int64_t before = bad_count(b.mesh, 0.0);
+  const std::vector<double> x = b.mesh.x, y = b.mesh.y, z = b.mesh.z;
+  auto ctx = b.context();
+  REQUIRE(flip_fixes(ctx, t));
+  CHECK(check_corner_mesh(b.mesh).empty());
+  CHECK(b.mesh.x == x);
+  CHECK(b.mesh.y == y);
+  CHECK(b.mesh.z == z);
+  // The cell now has the diagonal 8-12; its two triangles are acute.
+  const int32_t n1 = face_with(b.mesh, 7, 8, 12), n2 = face_with(b.mesh, 8, 13, 12);
+  REQUIRE(n1 >= 0);
+  REQUIRE(n2 >= 0);
+  CHECK(face_with(b.mesh, 7, 8, 13) < 0);
+  for (int32_t f : {n1, n2}) {
+    double angles[3];
+    triangle_angles(position(b.mesh, b.mesh.V[3 * f]), position(b.mesh, b.mesh.V[3 * f + 1]),
+                    position(b.mesh, b.mesh.V[3 * f + 2]), angles);
+    for (double a : angles) {
+      CHECK(a < 90.0);
+      CHECK(a > 44.9);
+    }
+  }
+  CHECK(bad_count(b.mesh, 0.0) == before - 1);
+  CHECK(b.mesh.valence(12) == 5);
+  // The relocation operator tries this flip first.
+  Bench again(grid_with_a_flippable_cell());
+  auto ctx2 = again.context();
+  RandomStream rng(1, 0);
+  REQUIRE(apply_operator(Operator::Relocation, ctx2, face_with(again.mesh, 7, 8, 13), rng));
+  CHECK(again.mesh.x == x);
+  CHECK(face_with(again.mesh, 7, 8, 12) >= 0);
+}
+
+TEST_CASE("operators: a flip whose triangles would break a bound changes nothing", "[operators]") {
+  SECTION("the new triangles' 45 degree angles are below a 50 degree floor") {
+    Bench b(grid_with_a_flippable_cell(), 50.0);
+    const int32_t t = face_with(b.mesh, 7, 8, 13);
+    test::Snapshot untouched(b.mesh);
+    auto ctx = b.context();
+    CHECK_FALSE(flip_fixes(ctx, t));
+    CHECK(untouched.same_as(b.mesh));
+  }
+  SECTION("the other diagonal would be obtuse too") {
+    // 8 pushed into the circle on the diameter 7-12 too (still on its side
+    // of 7-13): the flipped cell would be obtuse at 8 as well.
+    FlatMesh f = four_valent_centre_inside();
+    f.x[8] = 2.45;
+    f.y[8] = 1.4;
+    Bench b(f);
+    const int32_t t = face_with(b.mesh, 7, 8, 13);
+    REQUIRE(is_bad_triangle(position(b.mesh, 7), position(b.mesh, 8), position(b.mesh, 13), 0.0));
+    test::Snapshot untouched(b.mesh);
+    auto ctx = b.context();
+    CHECK_FALSE(flip_fixes(ctx, t));
+    CHECK(untouched.same_as(b.mesh));
+  }
+  SECTION("an edge on the boundary has nothing to flip with") {
+    FlatMesh f = four_valent_centre_inside();
+    f.y[1] = 0.45;  // triangle (0, 1, 6) obtuse at 1, its long edge 0-6 inside, but 0 has two triangles only
+    Bench b(f);
+    const int32_t t = face_with(b.mesh, 0, 1, 6);
+    REQUIRE(t >= 0);
+    test::Snapshot untouched(b.mesh);
+    auto ctx = b.context();
+    CHECK_FALSE(flip_fixes(ctx, t));
+    CHECK(untouched.same_as(b.mesh));
   }
 }
 
