@@ -4,8 +4,10 @@
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
+#include <utility>
 
 namespace ninety {
 
@@ -63,30 +65,43 @@ void patch_vertices(const CornerMesh& mesh, int32_t t, int rings, std::vector<in
 
 void PatchColoring::build(const CornerMesh& mesh, const std::vector<int32_t>& faces, int rings) {
   const std::size_t n = faces.size();
-  // Walk every patch in parallel, a block of candidates into one buffer (a
-  // vector per candidate cost a pass 118,000 allocations), then lay the
-  // buffers out in candidate order.
+  // The candidates come worst first, scattered over the mesh: walked in
+  // that order, nearly every corner a walk reads was a cache miss (kiss 1M:
+  // 0.10 s for the first pass's 140,000 patches, most of the coloring). So
+  // the patches are walked in slot order (the mesh's Morton order), a block
+  // of them into one buffer (a vector per candidate cost a pass 118,000
+  // allocations), and then laid out in candidate order. The patches are the
+  // same; only the order they are found in changes.
+  std::vector<std::pair<int32_t, int32_t>> by_slot(n);  // (face, candidate): distinct pairs
+  for (std::size_t i = 0; i < n; ++i) by_slot[i] = {faces[i], static_cast<int32_t>(i)};
+  tbb::parallel_sort(by_slot.begin(), by_slot.end());
   constexpr std::size_t kBlock = 256;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   std::vector<std::vector<int32_t>> block_vertices(blocks);
-  offset_.assign(n + 1, 0);
+  struct Found {
+    uint32_t block, start, size;
+  };
+  std::vector<Found> found(n);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const tbb::blocked_range<std::size_t>& range) {
     RingWalker& walker = walkers().local();
     for (std::size_t b = range.begin(); b < range.end(); ++b) {
       std::vector<int32_t>& buffer = block_vertices[b];
-      for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
-        walker.walk(mesh, faces[i], rings, walker.patch);
-        offset_[i + 1] = walker.patch.size();  // a size for now; summed below
+      for (std::size_t k = b * kBlock; k < std::min(n, (b + 1) * kBlock); ++k) {
+        walker.walk(mesh, by_slot[k].first, rings, walker.patch);
+        found[static_cast<std::size_t>(by_slot[k].second)] = {static_cast<uint32_t>(b), static_cast<uint32_t>(buffer.size()),
+                                                              static_cast<uint32_t>(walker.patch.size())};
         buffer.insert(buffer.end(), walker.patch.begin(), walker.patch.end());
       }
     }
   });
-  for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
+  offset_.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) offset_[i + 1] = offset_[i] + found[i].size;
   vertices_.resize(offset_[n]);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const tbb::blocked_range<std::size_t>& range) {
-    for (std::size_t b = range.begin(); b < range.end(); ++b)
-      std::copy(block_vertices[b].begin(), block_vertices[b].end(),
-                vertices_.begin() + static_cast<std::ptrdiff_t>(offset_[b * kBlock]));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t i = range.begin(); i < range.end(); ++i) {
+      const int32_t* from = block_vertices[found[i].block].data() + found[i].start;
+      std::copy(from, from + found[i].size, vertices_.begin() + static_cast<std::ptrdiff_t>(offset_[i]));
+    }
   });
   block_vertices.clear();
 
