@@ -33,6 +33,18 @@ double smallest_cosine(const CornerMesh& mesh, int32_t t) {
   return worst;
 }
 
+// smallest_cosine of faces[0, n) into out, in parallel (the mesh does not
+// change meanwhile); 2 (above any cosine) for a dead face. The passes ask
+// it of every candidate, and asked in order it was a serial tenth of a
+// fast pass.
+void smallest_cosines(const CornerMesh& mesh, const int32_t* faces, std::size_t n, std::vector<double>& out) {
+  out.resize(n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i)
+      out[i] = mesh.face_alive(faces[i]) ? smallest_cosine(mesh, faces[i]) : 2.0;
+  });
+}
+
 // One candidate's attempt: its operator, then the escapes its effort plan
 // allows, in order of cost. True when the triangle is no longer bad;
 // `shaken` when the last resort moved vertices (which may leave it bad).
@@ -338,11 +350,10 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
   // what its candidates cost, not a scan of the whole mesh.
   std::vector<std::pair<double, int32_t>> bad;
   bad.reserve(bad_faces_.size());
-  for (int32_t t : bad_faces_) {
-    if (!mesh_.face_alive(t)) continue;
-    const double c = smallest_cosine(mesh_, t);
-    if (c < cos_bad) bad.emplace_back(c, t);
-  }
+  std::vector<double> cosines;
+  smallest_cosines(mesh_, bad_faces_.data(), bad_faces_.size(), cosines);
+  for (std::size_t i = 0; i < bad_faces_.size(); ++i)
+    if (cosines[i] < cos_bad) bad.emplace_back(cosines[i], bad_faces_[i]);
   std::sort(bad.begin(), bad.end());
   result.obtuse_before = static_cast<int64_t>(bad.size());
 
@@ -383,6 +394,7 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
   std::vector<uint8_t> radius;    // per candidate of the chunk
   std::vector<int32_t> group, group_index;  // one radius group: faces, chunk indices
   std::vector<int32_t> member_faces, visit;  // one class: faces, attempt order
+  std::vector<int32_t> class_start, class_members;  // one coloring: group indices by color
   struct Outcome {
     uint8_t ok = 0, edited = 0, changed = 0;
     int64_t darts = 0;
@@ -408,9 +420,13 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
       chunk.clear();
       later.clear();
       std::size_t next = 0;
-      for (; next < pending.size() && chunk.size() < kChunk; ++next) {
-        const int32_t t = pending[next];
-        if (mesh_.face_alive(t) && smallest_cosine(mesh_, t) < cos_bad) chunk.push_back(t);
+      while (next < pending.size() && chunk.size() < kChunk) {
+        // A window at a time, so a long list is not judged far ahead.
+        const std::size_t window = std::min(pending.size() - next, kChunk - chunk.size());
+        smallest_cosines(mesh_, pending.data() + next, window, cosines);
+        for (std::size_t i = 0; i < window; ++i)
+          if (cosines[i] < cos_bad) chunk.push_back(pending[next + i]);
+        next += window;
       }
       if (chunk.empty()) break;
       ops.assign(chunk.size(), op);
@@ -443,6 +459,18 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
         }
         if (group.empty()) continue;
         coloring_.build(mesh_, group, rings);
+        // Each class's candidates in group order (a counting sort by color):
+        // a class goes through its own, not through the whole group.
+        class_start.assign(static_cast<std::size_t>(coloring_.colors()) + 1, 0);
+        for (std::size_t i = 0; i < group.size(); ++i)
+          if (coloring_.color(i) >= 0) ++class_start[static_cast<std::size_t>(coloring_.color(i)) + 1];
+        for (std::size_t c = 0; c + 1 < class_start.size(); ++c) class_start[c + 1] += class_start[c];
+        class_members.resize(class_start.back());
+        {
+          std::vector<int32_t> fill(class_start.begin(), class_start.end() - 1);
+          for (std::size_t i = 0; i < group.size(); ++i)
+            if (coloring_.color(i) >= 0) class_members[static_cast<std::size_t>(fill[static_cast<std::size_t>(coloring_.color(i))]++)] = static_cast<int32_t>(i);
+        }
         std::vector<uint8_t> deferred(group.size(), 0);
         if (++dirty_generation_ == 0) {
           std::fill(dirty_.begin(), dirty_.end(), 0);
@@ -455,8 +483,8 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
           }
           // members: indices into the group.
           members.clear();
-          for (std::size_t i = 0; i < group.size(); ++i) {
-            if (coloring_.color(i) != color) continue;
+          for (int32_t k = class_start[static_cast<std::size_t>(color)]; k < class_start[static_cast<std::size_t>(color) + 1]; ++k) {
+            const auto i = static_cast<std::size_t>(class_members[static_cast<std::size_t>(k)]);
             bool touched = false;
             for (const int32_t* v = coloring_.patch_begin(i); v != coloring_.patch_end(i); ++v)
               touched = touched || (static_cast<std::size_t>(*v) < dirty_.size() && dirty_[*v] == dirty_generation_);
@@ -587,7 +615,8 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
     // Worst first again, ties by slot.
     std::vector<std::pair<double, int32_t>> order;
     order.reserve(retry.size());
-    for (int32_t t : retry) order.emplace_back(smallest_cosine(mesh_, t), t);
+    smallest_cosines(mesh_, retry.data(), retry.size(), cosines);
+    for (std::size_t i = 0; i < retry.size(); ++i) order.emplace_back(cosines[i], retry[i]);
     std::sort(order.begin(), order.end());
     pending.clear();
     for (const auto& entry : order) pending.push_back(entry.second);
