@@ -155,3 +155,55 @@ TEST_CASE("spatial reorder: an input the engine need not change comes back exact
   CHECK(report.in.obtuse == 0);
   CHECK(same_mesh(remesher.result(), input));
 }
+
+namespace {
+
+// to_flat's numbering as one serial walk: the listed slots first, each
+// once, then the rest in slot order, dead slots left out.
+FlatMesh to_flat_serially(const CornerMesh& m, const CornerMesh::SlotOrder& order) {
+  FlatMesh out;
+  std::vector<int32_t> index(static_cast<std::size_t>(m.vertex_slots()), -1);
+  auto vertex = [&](int32_t v) {
+    if (!m.vertex_alive(v) || index[v] >= 0) return;
+    index[v] = static_cast<int32_t>(out.num_vertices());
+    out.add_vertex(m.x[v], m.y[v], m.z[v]);
+  };
+  for (int32_t v : order.vertices) vertex(v);
+  for (int32_t v = 0; v < m.vertex_slots(); ++v) vertex(v);
+  std::vector<uint8_t> listed(static_cast<std::size_t>(m.face_slots()), 0);
+  auto face = [&](int32_t t) {
+    if (!m.face_alive(t) || listed[t]) return;
+    listed[t] = 1;
+    out.add_face(index[m.V[3 * t]], index[m.V[3 * t + 1]], index[m.V[3 * t + 2]]);
+  };
+  for (int32_t t : order.faces) face(t);
+  for (int32_t t = 0; t < m.face_slots(); ++t) face(t);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("corner table: to_flat lists the named slots first, each once, then the rest in slot order") {
+  // Big enough for several of the parallel numbering's blocks.
+  CornerMesh mesh = CornerMesh::from_flat(test::triangle_lattice(150, 130));
+  // Dead slots at the end, named in the order too.
+  const std::vector<int32_t> dead_vertices = mesh.take_dead_vertices(3);
+  const std::vector<int32_t> dead_faces = mesh.take_dead_faces(2);
+  CornerMesh::SlotOrder order;
+  for (int32_t v = mesh.vertex_slots() - 1; v >= 0; v -= 3) order.vertices.push_back(v);  // backwards, a third
+  order.vertices.insert(order.vertices.begin() + 5, order.vertices[100]);                 // one named twice
+  order.vertices.push_back(dead_vertices[1]);
+  for (int32_t t = 0; t < mesh.face_slots(); t += 7) order.faces.push_back((t * 7919) % mesh.face_slots());
+  order.faces.push_back(order.faces[3]);
+  order.faces.push_back(dead_faces[0]);
+  const FlatMesh expected = to_flat_serially(mesh, order);
+  const FlatMesh got = mesh.to_flat(&order);
+  CHECK(got.x == expected.x);
+  CHECK(got.y == expected.y);
+  CHECK(got.z == expected.z);
+  CHECK(got.faces == expected.faces);
+  CHECK(got.num_vertices() == static_cast<std::size_t>(mesh.live_vertices()));
+  CHECK(got.num_faces() == static_cast<std::size_t>(mesh.live_faces()));
+  const CornerMesh::SlotOrder none;
+  CHECK(mesh.to_flat().faces == to_flat_serially(mesh, none).faces);
+}

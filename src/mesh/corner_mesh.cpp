@@ -5,7 +5,9 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
+#include <limits>
 
 #include "mesh/edge_buckets.h"
 
@@ -53,27 +55,71 @@ CornerMesh CornerMesh::from_flat(const FlatMesh& mesh, const EdgeBuckets& bucket
   return m;
 }
 
+namespace {
+
+// Dense numbers, in parallel, for the slots `alive` keeps: those `listed`
+// names first, in its order (a slot listed twice keeps its first place),
+// then the others in slot order; -1 for the rest. The same numbers as one
+// serial walk of `listed` and then of the slots. Returns how many.
+template <class Alive>
+int32_t number_densely(std::size_t slots, const std::vector<int32_t>* listed, const Alive& alive,
+                       std::vector<int32_t>& number) {
+  constexpr int32_t kUnlisted = std::numeric_limits<int32_t>::max();
+  constexpr std::size_t kBlock = 1 << 14;
+  const std::size_t n_listed = listed ? listed->size() : 0;
+  // Where each slot is first listed: the smallest position, whichever
+  // thread gets there first.
+  std::vector<std::atomic<int32_t>> first_listed(slots);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, slots, kBlock), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t v = r.begin(); v < r.end(); ++v) first_listed[v].store(kUnlisted, std::memory_order_relaxed);
+  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_listed, kBlock), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      const int32_t v = (*listed)[i];
+      if (!alive(v)) continue;
+      int32_t seen = first_listed[static_cast<std::size_t>(v)].load(std::memory_order_relaxed);
+      while (static_cast<int32_t>(i) < seen &&
+             !first_listed[static_cast<std::size_t>(v)].compare_exchange_weak(seen, static_cast<int32_t>(i), std::memory_order_relaxed)) {
+      }
+    }
+  });
+  // Position k of the walk: listed[k] for k < n_listed, else slot k - n_listed.
+  auto kept = [&](std::size_t k) {
+    if (k < n_listed) {
+      const int32_t v = (*listed)[k];
+      return alive(v) && first_listed[static_cast<std::size_t>(v)].load(std::memory_order_relaxed) == static_cast<int32_t>(k);
+    }
+    const std::size_t v = k - n_listed;
+    return alive(static_cast<int32_t>(v)) && first_listed[v].load(std::memory_order_relaxed) == kUnlisted;
+  };
+  const std::size_t walk = n_listed + slots, blocks = (walk + kBlock - 1) / kBlock;
+  std::vector<int32_t> block_first(blocks + 1, 0);
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    int32_t count = 0;
+    for (std::size_t k = b * kBlock; k < std::min(walk, (b + 1) * kBlock); ++k) count += kept(k);
+    block_first[b + 1] = count;
+  });
+  for (std::size_t b = 0; b < blocks; ++b) block_first[b + 1] += block_first[b];
+  number.assign(slots, -1);
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    int32_t next = block_first[b];
+    for (std::size_t k = b * kBlock; k < std::min(walk, (b + 1) * kBlock); ++k)
+      if (kept(k)) number[k < n_listed ? static_cast<std::size_t>((*listed)[k]) : k - n_listed] = next++;
+  });
+  return block_first[blocks];
+}
+
+}  // namespace
+
 FlatMesh CornerMesh::to_flat(const SlotOrder* order) const {
-  // The numbering is one cheap serial walk (`order` first, then slot
-  // order, each element once); the copies it implies are independent and
-  // run in parallel. At a million triangles the copies were most of the
-  // time of writing the result.
-  std::vector<int32_t> new_index(x.size(), -1);
-  int32_t vertices = 0;
-  auto number_vertex = [&](int32_t v) {
-    if (vertex_alive(v) && new_index[v] < 0) new_index[v] = vertices++;
-  };
-  if (order)
-    for (int32_t v : order->vertices) number_vertex(v);
-  for (int32_t v = 0; v < vertex_slots(); ++v) number_vertex(v);
-  std::vector<int32_t> new_face(V.size() / 3, -1);
-  int32_t faces = 0;
-  auto number_face = [&](int32_t t) {
-    if (face_alive(t) && new_face[t] < 0) new_face[t] = faces++;
-  };
-  if (order)
-    for (int32_t t : order->faces) number_face(t);
-  for (int32_t t = 0; t < face_slots(); ++t) number_face(t);
+  // The numbering runs in parallel (number_densely), and so do the copies
+  // it implies: at a million triangles, writing the result was a serial
+  // tenth of a second.
+  std::vector<int32_t> new_index, new_face;
+  const int32_t vertices = number_densely(x.size(), order ? &order->vertices : nullptr,
+                                          [&](int32_t v) { return vertex_alive(v); }, new_index);
+  const int32_t faces = number_densely(V.size() / 3, order ? &order->faces : nullptr,
+                                       [&](int32_t t) { return face_alive(t); }, new_face);
 
   FlatMesh out;
   out.x.resize(static_cast<std::size_t>(vertices));
