@@ -4,10 +4,11 @@
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <utility>
+
+#include "mesh/sort_distinct.h"
 
 namespace ninety {
 
@@ -74,7 +75,7 @@ void PatchColoring::build(const CornerMesh& mesh, const std::vector<int32_t>& fa
   // same; only the order they are found in changes.
   std::vector<std::pair<int32_t, int32_t>> by_slot(n);  // (face, candidate): distinct pairs
   for (std::size_t i = 0; i < n; ++i) by_slot[i] = {faces[i], static_cast<int32_t>(i)};
-  tbb::parallel_sort(by_slot.begin(), by_slot.end());
+  sort_distinct(by_slot);
   constexpr std::size_t kBlock = 256;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   std::vector<std::vector<int32_t>> block_vertices(blocks);

@@ -2,12 +2,12 @@
 #include "mesh/spatial_reorder.h"
 
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <utility>
 
 #include "mesh/morton.h"
+#include "mesh/sort_distinct.h"
 
 namespace ninety {
 
@@ -40,7 +40,7 @@ SpatialReorder spatially_reorder(FlatMesh& mesh) {
     tbb::parallel_for(std::size_t{0}, nv, [&](std::size_t i) {
       keyed[i] = {grid.key(mesh.x[i], mesh.y[i], mesh.z[i]), static_cast<int32_t>(i)};
     });
-    tbb::parallel_sort(keyed.begin(), keyed.end());
+    sort_distinct(keyed);
     tbb::parallel_for(std::size_t{0}, nv, [&](std::size_t j) {
       out.vertex_slot[static_cast<std::size_t>(keyed[j].second)] = static_cast<int32_t>(j);
     });
