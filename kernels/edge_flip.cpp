@@ -118,9 +118,6 @@ bool flip_then_relocate(OperatorContext& ctx, int32_t t, RandomStream& rng, int 
   return false;
 }
 
-}  // namespace ninety
-
-namespace ninety {
 
 bool flip_fixes(OperatorContext& ctx, int32_t t) {
   CornerMesh& mesh = ctx.mesh;
@@ -131,44 +128,36 @@ bool flip_fixes(OperatorContext& ctx, int32_t t) {
   const int32_t quad_edges[4] = {CornerMesh::prev(c), CornerMesh::next(c), CornerMesh::next(oc), CornerMesh::prev(oc)};
   Vec3 outer[4];
   double old_crease[4];
-  bool has_outer[4];
   int32_t outside[4];
-  auto normal_of = [&](int32_t f) {
-    return unit_normal(position(mesh, mesh.V[3 * f]), position(mesh, mesh.V[3 * f + 1]), position(mesh, mesh.V[3 * f + 2]));
-  };
   for (int k = 0; k < 4; ++k) {
-    const int32_t out = outside[k] = mesh.O[quad_edges[k]];
-    has_outer[k] = out >= 0;
-    if (!has_outer[k]) continue;
-    outer[k] = normal_of(CornerMesh::face_of(out));
-    old_crease[k] = dot(normal_of(CornerMesh::face_of(quad_edges[k])), outer[k]);
+    outside[k] = mesh.O[quad_edges[k]];
+    if (outside[k] < 0) continue;
+    outer[k] = face_normal(mesh, CornerMesh::face_of(outside[k]));
+    old_crease[k] = dot(face_normal(mesh, CornerMesh::face_of(quad_edges[k])), outer[k]);
   }
-  auto largest_cosine = [&](int32_t f) {  // the cosine of f's smallest angle
-    double largest = -1.0;
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 p = position(mesh, mesh.V[3 * f + k]);
-      const Vec3 u = position(mesh, mesh.V[3 * f + (k + 1) % 3]) - p, w = position(mesh, mesh.V[3 * f + (k + 2) % 3]) - p;
-      largest = std::max(largest, dot(u, w) / std::sqrt(norm2(u) * norm2(w)));
-    }
-    return largest;
+  auto corner_cosine = [&](int32_t f, int k) {
+    const Vec3 p = position(mesh, mesh.V[3 * f + k]);
+    const Vec3 u = position(mesh, mesh.V[3 * f + (k + 1) % 3]) - p, w = position(mesh, mesh.V[3 * f + (k + 2) % 3]) - p;
+    return dot(u, w) / std::sqrt(norm2(u) * norm2(w));
   };
-  const double old_smallest = std::max(largest_cosine(CornerMesh::face_of(c)), largest_cosine(CornerMesh::face_of(oc)));
+  // The cosine of the old pair's smallest angle.
+  double old_smallest = -1.0;
+  for (int32_t f : {CornerMesh::face_of(c), CornerMesh::face_of(oc)})
+    for (int k = 0; k < 3; ++k) old_smallest = std::max(old_smallest, corner_cosine(f, k));
   FlipRecord record;
   if (!flip_edge(mesh, c, ctx.bounds, record)) return false;
   bool good = true;
   for (int32_t f : {record.t1, record.t2}) {
     for (int k = 0; k < 3 && good; ++k) {
-      const Vec3 p = position(mesh, mesh.V[3 * f + k]);
-      const Vec3 u = position(mesh, mesh.V[3 * f + (k + 1) % 3]) - p, w = position(mesh, mesh.V[3 * f + (k + 2) % 3]) - p;
-      const double cosine = dot(u, w) / std::sqrt(norm2(u) * norm2(w));
+      const double cosine = corner_cosine(f, k);
       good = cosine >= ctx.bounds.cos_max && cosine <= ctx.bounds.cos_min && cosine <= old_smallest;
     }
   }
   // No crease sharper than the bound, or than it was.
   for (int k = 0; k < 4 && good; ++k) {
-    if (!has_outer[k]) continue;
+    if (outside[k] < 0) continue;
     const int32_t inside = mesh.O[outside[k]];  // the new triangle on that edge
-    good = dot(normal_of(CornerMesh::face_of(inside)), outer[k]) >= std::min(old_crease[k], ctx.bounds.cos_crease);
+    good = dot(face_normal(mesh, CornerMesh::face_of(inside)), outer[k]) >= std::min(old_crease[k], ctx.bounds.cos_crease);
   }
   if (!good) {
     undo_flip(mesh, record);

@@ -582,14 +582,20 @@ TEST_CASE("operators: a flip across the obtuse angle fixes the triangle and move
   CHECK(face_with(again.mesh, 7, 8, 12) >= 0);
 }
 
+namespace {
+// flip_fixes refuses triangle t of b's mesh and leaves the mesh bit-identical.
+void check_flip_refused(Bench& b, int32_t t) {
+  test::Snapshot untouched(b.mesh);
+  auto ctx = b.context();
+  CHECK_FALSE(flip_fixes(ctx, t));
+  CHECK(untouched.same_as(b.mesh));
+}
+}  // namespace
+
 TEST_CASE("operators: a flip whose triangles would break a bound changes nothing", "[operators]") {
   SECTION("the new triangles' 45 degree angles are below a 50 degree floor") {
     Bench b(grid_with_a_flippable_cell(), 50.0);
-    const int32_t t = face_with(b.mesh, 7, 8, 13);
-    test::Snapshot untouched(b.mesh);
-    auto ctx = b.context();
-    CHECK_FALSE(flip_fixes(ctx, t));
-    CHECK(untouched.same_as(b.mesh));
+    check_flip_refused(b, face_with(b.mesh, 7, 8, 13));
   }
   SECTION("the other diagonal would be obtuse too") {
     // 8 pushed into the circle on the diameter 7-12 too (still on its side
@@ -598,12 +604,8 @@ TEST_CASE("operators: a flip whose triangles would break a bound changes nothing
     f.x[8] = 2.45;
     f.y[8] = 1.4;
     Bench b(f);
-    const int32_t t = face_with(b.mesh, 7, 8, 13);
     REQUIRE(is_bad_triangle(position(b.mesh, 7), position(b.mesh, 8), position(b.mesh, 13), 0.0));
-    test::Snapshot untouched(b.mesh);
-    auto ctx = b.context();
-    CHECK_FALSE(flip_fixes(ctx, t));
-    CHECK(untouched.same_as(b.mesh));
+    check_flip_refused(b, face_with(b.mesh, 7, 8, 13));
   }
   SECTION("an edge on the boundary has nothing to flip with") {
     FlatMesh f = four_valent_centre_inside();
@@ -611,10 +613,7 @@ TEST_CASE("operators: a flip whose triangles would break a bound changes nothing
     Bench b(f);
     const int32_t t = face_with(b.mesh, 0, 1, 6);
     REQUIRE(t >= 0);
-    test::Snapshot untouched(b.mesh);
-    auto ctx = b.context();
-    CHECK_FALSE(flip_fixes(ctx, t));
-    CHECK(untouched.same_as(b.mesh));
+    check_flip_refused(b, t);
   }
 }
 
