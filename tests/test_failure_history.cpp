@@ -72,3 +72,26 @@ TEST_CASE("failure history: a triangle that fails a round gets the next effort o
   for (int32_t t = 0; t < plain.mesh().face_slots(); ++t)
     if (plain.mesh().face_alive(t)) CHECK(plain.effort_for(t) == 0);
 }
+
+TEST_CASE("failure history: past the top effort a triangle stays there, then starts again from the cheapest plan", "[effort]") {
+  const FlatMesh input = generate::isosurface(generate::Shape::Sphere, 10, 3);
+  RemeshOptions options;
+  options.quiet = true;
+  Remesher remesher(input, options);
+  const CornerMesh& mesh = remesher.mesh();
+  int32_t t = 0;
+  while (!mesh.face_alive(t) || remesher.failure_history().failures(mesh, t) != 0) ++t;
+  // The round's effort stands for a triangle without failures of its own.
+  std::vector<int> seen;
+  for (int effort = 0; effort <= 40; ++effort) {
+    remesher.state().effort = effort;
+    seen.push_back(remesher.effort_for(t));
+  }
+  // The climb 0..8, the top for eight more levels, then again from 0.
+  for (int e = 0; e <= 8; ++e) CHECK(seen[e] == e);
+  for (int e = 9; e <= 16; ++e) CHECK(seen[e] == 8);
+  for (int e = 17; e <= 25; ++e) CHECK(seen[e] == e - 17);
+  for (int e = 26; e <= 33; ++e) CHECK(seen[e] == 8);
+  CHECK(seen[34] == 0);
+  for (int s : seen) CHECK((s >= 0 && s <= 8));
+}

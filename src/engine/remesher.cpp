@@ -304,7 +304,14 @@ int Remesher::top_effort() const {
 int Remesher::effort_for(int32_t t) const {
   int e = state_.effort;
   if (options_.failures_per_effort > 0) e = std::max(e, history_.failures(mesh_, t) / options_.failures_per_effort);
-  return std::min(e, top_effort());
+  // Past the top the effort stays there as long as the climb took, then
+  // starts again from the cheapest plan: the plans do not nest (a 30k
+  // gyroid's two survivors failed 80 rounds at the top; the engine restarted
+  // on that output fixed both at efforts 2-5). 27 generated 30k meshes at
+  // engine seeds 1-8: the same minimum angles and survivors, 150 s against 165 s, the
+  // longest tails shortest (a torus 9.3 -> 2.5 s).
+  const int top = top_effort();
+  return e <= top ? e : std::min(e % (2 * top + 1), top);
 }
 
 EffortPlan Remesher::plan_for(int effort) const {

@@ -94,6 +94,8 @@ class Remesher {
   ScheduleState& state() { return state_; }
   // The effort an attempt on bad triangle t gets now: the round's, or more
   // when t has failed many attempts itself (RemeshOptions::failures_per_effort).
+  // Past the top effort it stays at the top for as many levels as the climb
+  // took, then starts again from 0.
   int effort_for(int32_t t) const;
   const FailureHistory& failure_history() const { return history_; }
 
