@@ -305,11 +305,13 @@ int Remesher::effort_for(int32_t t) const {
   int e = state_.effort;
   if (options_.failures_per_effort > 0) e = std::max(e, history_.failures(mesh_, t) / options_.failures_per_effort);
   // Past the top the effort stays there as long as the climb took, then
-  // starts again from the cheapest plan: the plans do not nest (a 30k
-  // gyroid's two survivors failed 80 rounds at the top; the engine restarted
-  // on that output fixed both at efforts 2-5). 27 generated 30k meshes at
-  // engine seeds 1-8: the same minimum angles and survivors, 150 s against 165 s, the
-  // longest tails shortest (a torus 9.3 -> 2.5 s).
+  // starts again from the cheapest plan and climbs again: a triangle the
+  // top plan has not fixed during that dwell also gets the lower plans
+  // again (fewer darts, no shaking, the tighter fold bounds) between its
+  // further top attempts. 27 generated 30k meshes at engine seeds 1-8: the same
+  // minimum angles and survivors, 150 s against 165 s, the longest tails
+  // shortest (a torus 9.3 -> 2.5 s); the 20M sphere reached zero in 63
+  // rounds where it had kept 2 triangles through 100.
   const int top = top_effort();
   return e <= top ? e : std::min(e % (2 * top + 1), top);
 }
