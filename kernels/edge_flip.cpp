@@ -135,21 +135,16 @@ bool flip_fixes(OperatorContext& ctx, int32_t t) {
     outer[k] = face_normal(mesh, CornerMesh::face_of(outside[k]));
     old_crease[k] = dot(face_normal(mesh, CornerMesh::face_of(quad_edges[k])), outer[k]);
   }
-  auto corner_cosine = [&](int32_t f, int k) {
-    const Vec3 p = position(mesh, mesh.V[3 * f + k]);
-    const Vec3 u = position(mesh, mesh.V[3 * f + (k + 1) % 3]) - p, w = position(mesh, mesh.V[3 * f + (k + 2) % 3]) - p;
-    return dot(u, w) / std::sqrt(norm2(u) * norm2(w));
-  };
   // The cosine of the old pair's smallest angle.
   double old_smallest = -1.0;
   for (int32_t f : {CornerMesh::face_of(c), CornerMesh::face_of(oc)})
-    for (int k = 0; k < 3; ++k) old_smallest = std::max(old_smallest, corner_cosine(f, k));
+    for (int k = 0; k < 3; ++k) old_smallest = std::max(old_smallest, corner_cosine(mesh, 3 * f + k));
   FlipRecord record;
   if (!flip_edge(mesh, c, ctx.bounds, record)) return false;
   bool good = true;
   for (int32_t f : {record.t1, record.t2}) {
     for (int k = 0; k < 3 && good; ++k) {
-      const double cosine = corner_cosine(f, k);
+      const double cosine = corner_cosine(mesh, 3 * f + k);
       good = cosine >= ctx.bounds.cos_max && cosine <= ctx.bounds.cos_min && cosine <= old_smallest;
     }
   }

@@ -40,11 +40,7 @@ double outside_smallest_angle_cosine(const CornerMesh& mesh, const VoidRegion& r
   for (int32_t o : region.outside) {
     if (o < 0) continue;
     const int32_t t = CornerMesh::face_of(o);
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 p = position(mesh, mesh.V[3 * t + k]);
-      const Vec3 u = position(mesh, mesh.V[3 * t + (k + 1) % 3]) - p, w = position(mesh, mesh.V[3 * t + (k + 2) % 3]) - p;
-      largest = std::max(largest, dot(u, w) / std::sqrt(norm2(u) * norm2(w)));
-    }
+    for (int k = 0; k < 3; ++k) largest = std::max(largest, corner_cosine(mesh, 3 * t + k));
   }
   return largest;
 }

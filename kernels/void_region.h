@@ -7,6 +7,7 @@
 // (ring[i], ring[i+1], p). An open void is the fan of a mesh-boundary vertex:
 // the ring is a path and p must lie on the boundary polyline.
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -52,6 +53,13 @@ bool build_boundary_fan(const CornerMesh& mesh, int32_t v, VoidRegion& out);
 int32_t refill_void(CornerMesh& mesh, const VoidRegion& region, Vec3 p, SlotAllocator& slots);
 
 inline Vec3 position(const CornerMesh& mesh, int32_t v) { return {mesh.x[v], mesh.y[v], mesh.z[v]}; }
+// The cosine of the angle at corner c, between the edges to the next and
+// the previous corner's vertices.
+inline double corner_cosine(const CornerMesh& mesh, int32_t c) {
+  const Vec3 p = position(mesh, mesh.V[c]);
+  const Vec3 u = position(mesh, mesh.V[CornerMesh::next(c)]) - p, w = position(mesh, mesh.V[CornerMesh::prev(c)]) - p;
+  return dot(u, w) / std::sqrt(norm2(u) * norm2(w));
+}
 Vec3 face_normal(const CornerMesh& mesh, int32_t t);  // unit
 
 }  // namespace ninety

@@ -21,15 +21,10 @@ constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
 Vec3 corner_position(const CornerMesh& mesh, int32_t c) { return position(mesh, mesh.V[c]); }
 
-// The largest cosine... here the smallest cosine of a triangle's angles (its largest angle).
+// The smallest cosine of a triangle's angles: that of its largest angle.
 double smallest_cosine(const CornerMesh& mesh, int32_t t) {
   double worst = 1.0;
-  for (int k = 0; k < 3; ++k) {
-    const int32_t c = 3 * t + k;
-    Vec3 p = corner_position(mesh, c);
-    Vec3 u = corner_position(mesh, CornerMesh::next(c)) - p, v = corner_position(mesh, CornerMesh::prev(c)) - p;
-    worst = std::min(worst, dot(u, v) / std::sqrt(norm2(u) * norm2(v)));
-  }
+  for (int k = 0; k < 3; ++k) worst = std::min(worst, corner_cosine(mesh, 3 * t + k));
   return worst;
 }
 
@@ -308,10 +303,10 @@ int Remesher::effort_for(int32_t t) const {
   // starts again from the cheapest plan and climbs again: a triangle the
   // top plan has not fixed during that dwell also gets the lower plans
   // again (fewer darts, no shaking, the tighter fold bounds) between its
-  // further top attempts. 27 generated 30k meshes at engine seeds 1-8: the same
-  // minimum angles and survivors, 150 s against 165 s, the longest tails
-  // shortest (a torus 9.3 -> 2.5 s); the 20M sphere reached zero in 63
-  // rounds where it had kept 2 triangles through 100.
+  // further top attempts. 27 generated 30k meshes at engine seeds 1-8: the
+  // same minimum angles and survivors, 150 s against 165 s, the longest
+  // tails shortest (a torus 9.3 -> 2.5 s); the 20M sphere reached zero in
+  // 63 rounds where it had kept 2 triangles through 100.
   const int top = top_effort();
   return e <= top ? e : std::min(e % (2 * top + 1), top);
 }
