@@ -110,6 +110,20 @@ bool FanConstraints::obtuse_by_sign(Vec3 p, int32_t allowed) const {
   return false;
 }
 
+bool FanConstraints::faces_right(const RingEdge& g, Vec3 p) const {
+  const Vec3 nrm = cross(g.e, p - g.a);
+  const double ln = norm(nrm);
+  if (ln == 0) return false;
+  if (dot(nrm, g.inner) < bounds_.cos_fold * ln) return false;
+  return !(g.has_outer && dot(nrm, g.outer) < std::min(g.old_crease_cos, bounds_.cos_crease) * ln);
+}
+
+bool FanConstraints::keeps_orientation(Vec3 p) const {
+  for (const RingEdge& g : edges_)
+    if (!faces_right(g, p)) return false;
+  return true;
+}
+
 double FanConstraints::score(Vec3 p) const {
   if (mode_ != AcceptMode::Strict) return score_relaxed(p);
   // Most darts miss, and most misses have an obtuse angle: decided cheaply first.
@@ -129,12 +143,7 @@ double FanConstraints::score(Vec3 p) const {
     if (c_apex < cmax || c_a < cmax || c_b < cmax) return kReject;
     const double c_small = std::max({c_apex, c_a, c_b});
     if (c_small > cmin) return kReject;
-    // Orientation and smoothness.
-    const Vec3 nrm = cross(g.e, p - g.a);
-    const double ln = norm(nrm);
-    if (ln == 0) return kReject;
-    if (dot(nrm, g.inner) < bounds_.cos_fold * ln) return kReject;
-    if (g.has_outer && dot(nrm, g.outer) < std::min(g.old_crease_cos, bounds_.cos_crease) * ln) return kReject;
+    if (!faces_right(g, p)) return kReject;  // orientation and smoothness
     worst_cos = std::max(worst_cos, c_small);
   }
   return -worst_cos;
@@ -147,11 +156,7 @@ double FanConstraints::score_relaxed(Vec3 p) const {
   double worst_cos = -1.0, largest_angle_cos = 1.0;
   for (int32_t i = 0; i < m_; ++i) {
     const RingEdge& g = edges_[i];
-    const Vec3 nrm = cross(g.e, p - g.a);
-    const double ln = norm(nrm);
-    if (ln == 0) return kReject;
-    if (dot(nrm, g.inner) < bounds_.cos_fold * ln) return kReject;
-    if (g.has_outer && dot(nrm, g.outer) < std::min(g.old_crease_cos, bounds_.cos_crease) * ln) return kReject;
+    if (!faces_right(g, p)) return kReject;
     // The three cosines (at a, b, p), sharing the squared side lengths;
     // the same operations, so the same bits, as one formula per corner.
     const Vec3 pa = p - g.a, pb = p - g.b, ab = g.a - g.b, ap = g.a - p, bp = g.b - p;

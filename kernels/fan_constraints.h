@@ -98,6 +98,12 @@ class FanConstraints {
   // says nothing. See fan_slab_clip.cpp.
   bool convex_conditions_disjoint(double reach) const;
 
+  // True when every new triangle (a_i, b_i, p) faces within the fold bound
+  // of the removed one on its edge and creases against the triangle
+  // outside no sharper than the bound or than before (the orientation and
+  // smoothness part of score(), valid in every mode).
+  bool keeps_orientation(Vec3 p) const;
+
   Vec3 center() const { return center_; }  // centroid of the ring
   double radius() const { return radius_; }  // ring's distance from its centroid
   Vec3 mean_normal() const { return mean_normal_; }
@@ -105,6 +111,9 @@ class FanConstraints {
 
  private:
   double score_relaxed(Vec3 p) const;
+  struct RingEdge;
+  // keeps_orientation for one ring edge.
+  bool faces_right(const RingEdge& g, Vec3 p) const;
   // True when more than `allowed` new triangles have an angle above 90
   // degrees at p (decided by signs only; a verdict of the full test too
   // when the bound's cosine is positive). See score().

@@ -84,6 +84,7 @@ py::dict report_dict(const ninety::Report& r) {
   d["max_angle_bound"] = r.max_angle_bound;
   d["min_angle_bound"] = r.min_angle_bound;
   d["darts"] = r.darts;
+  d["smoothing_moves"] = r.smoothing_moves;
   py::dict ops;
   for (const auto& op : r.operators) {
     py::dict counts;
@@ -136,7 +137,8 @@ void call_python(const py::object& callback, bool& python_error, const MakeDict&
 
 py::tuple remesh(const py::handle& V, const py::handle& F, double max_angle, py::object min_angle, std::uint64_t seed,
                  int max_passes, double time_limit, int threads, int darts, const std::string& schedule,
-                 int relax_after, int failures_per_effort, py::object progress, py::object within_pass) {
+                 int relax_after, int failures_per_effort, int smoothing_sweeps, py::object progress,
+                 py::object within_pass) {
   const std::vector<double> v = vertices_from(V, "V");
   const std::vector<std::int32_t> f = faces_from(F, "F");
   ninety::Options options;
@@ -152,6 +154,7 @@ py::tuple remesh(const py::handle& V, const py::handle& F, double max_angle, py:
   options.schedule = schedule;
   options.relax_after = relax_after;
   options.failures_per_effort = failures_per_effort;
+  options.smoothing_sweeps = smoothing_sweeps;
 
   // Python callbacks run with the GIL; a Python error or a signal ends the
   // run at the next safe point and is raised once the engine returned.
@@ -212,7 +215,7 @@ PYBIND11_MODULE(_ninety, m) {
         py::arg("min_angle") = py::none(), py::arg("seed") = 1, py::arg("max_passes") = 100,
         py::arg("time_limit") = 300.0, py::arg("threads") = 0, py::arg("darts") = 12,
         py::arg("schedule") = "hybrid", py::arg("relax_after") = 0,
-        py::arg("failures_per_effort") = 2, py::arg("progress") = py::none(), py::arg("within_pass") = py::none(),
+        py::arg("failures_per_effort") = 2, py::arg("smoothing_sweeps") = 4, py::arg("progress") = py::none(), py::arg("within_pass") = py::none(),
         R"(Make a triangle mesh non-obtuse.
 
 V: (n, 3) float array of positions; F: (m, 3) integer array of 0-based vertex
@@ -227,7 +230,9 @@ refinement level; schedule: "hybrid" (the fixed order for one round, then
 the built-in learned per-patch policy), "fixed", "random" or "learned";
 relax_after: fruitless
 rounds before the partial-improvement mode; failures_per_effort: failed
-attempts that raise one triangle's effort a level (0: off); progress: called after every
+attempts that raise one triangle's effort a level (0: off); smoothing_sweeps:
+sweeps of centroid smoothing before the first pass's operator (0: none);
+progress: called after every
 operator pass with a dict (operator_pass, operator, obtuse_before,
 obtuse_after, attempts, successes); within_pass: called within every pass
 after each batch of up to 2^18 triangles with a dict (operator_pass, operator,

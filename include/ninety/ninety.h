@@ -63,6 +63,7 @@ struct Options {
   std::string schedule = "hybrid";
   int relax_after = 0;       // fruitless rounds before the partial-improvement mode, >= 0
   int failures_per_effort = 2;  // failed attempts that raise one triangle's effort a level, >= 0 (0: off)
+  int smoothing_sweeps = 4;  // sweeps of centroid smoothing before the first pass's operator, >= 0 (0: none)
   // Optional: called after every operator pass, on the calling thread.
   std::function<void(const PassInfo&)> on_pass;
   // Optional: called within every pass after each batch of up to 2^18
@@ -95,6 +96,7 @@ struct Report {
   std::string stop_reason;
   std::vector<OperatorReport> operators;  // the five operators, in schedule order
   std::int64_t darts = 0;
+  std::int64_t smoothing_moves = 0;  // vertices moved by the centroid smoothing, all sweeps
   bool done() const { return stop_reason == "non-obtuse"; }
 };
 

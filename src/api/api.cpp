@@ -104,6 +104,7 @@ RemeshOptions engine_options(const Options& o) {
   check_range("darts", o.darts, 1, 100000);
   check_range("relax_after", o.relax_after, 0, 1000);
   check_range("failures_per_effort", o.failures_per_effort, 0, 1000000);
+  check_range("smoothing_sweeps", o.smoothing_sweeps, 0, 1000);
   if (o.schedule != "hybrid" && o.schedule != "fixed" && o.schedule != "random" && o.schedule != "learned")
     throw Error("option schedule: unknown schedule '" + o.schedule + "' (use hybrid, fixed, random or learned)");
   RemeshOptions r;
@@ -117,6 +118,7 @@ RemeshOptions engine_options(const Options& o) {
   r.sampler.darts = o.darts;
   r.stuck_rounds_before_relaxing = o.relax_after;
   r.failures_per_effort = o.failures_per_effort;
+  r.smoothing_sweeps = o.smoothing_sweeps;
   return r;
 }
 
@@ -144,6 +146,7 @@ Report report(const RemeshReport& r) {
     out.operators.push_back({operator_name(static_cast<Operator>(i)), r.operators[static_cast<std::size_t>(i)].attempts,
                              r.operators[static_cast<std::size_t>(i)].successes});
   out.darts = r.darts;
+  out.smoothing_moves = r.smoothing_moves;
   return out;
 }
 

@@ -38,6 +38,10 @@ struct RemeshOptions {
   int assisted_tries = 6;  // moves tried per neighbour in an assisted relocation
   int sweeps_per_pass = 4;  // a pass retries what its own edits touched, at most this many sweeps in all
   double sweep_success_share = 0.1;  // ... while a sweep fixes at least this share of its attempts
+  // Sweeps of centroid smoothing over the vertices of the bad triangles
+  // before the first pass's operator (0: none). See the README for what
+  // 0..6 do on marching-cubes meshes and the data set.
+  int smoothing_sweeps = 4;
   double vertex_budget = 0.04;  // ejections stop below (1 - b), injections above (1 + b) times the input's vertices
 };
 
@@ -60,6 +64,7 @@ struct RemeshReport {
   std::string stop_reason;  // "non-obtuse", "max-passes", "time-limit"
   std::array<OperatorCounters, kOperatorCount> operators{};
   int64_t darts = 0;
+  int64_t smoothing_moves = 0;  // vertices moved by the centroid smoothing, all sweeps
 };
 
 }  // namespace ninety

@@ -348,6 +348,10 @@ PassResult Remesher::run_pass(Operator op, PatchChooser* chooser) {
 PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
   PassResult result;
   result.op = op;
+  // The first pass opens with the centroid smoothing; its before count is
+  // the one before the smoothing, so the pass shows what both did.
+  const int64_t obtuse_at_start = static_cast<int64_t>(bad_faces_.size());
+  if (!smoothed_) smooth_bad_neighbourhoods();
   const double cos_bad = cos_degrees(bounds_.max_angle);
   // Worst first; ties by slot, so the order is the same on every run. The
   // bad set is kept between passes (see refresh_bad_faces), so a pass costs
@@ -359,7 +363,7 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
   for (std::size_t i = 0; i < bad_faces_.size(); ++i)
     if (cosines[i] < cos_bad) bad.emplace_back(cosines[i], bad_faces_[i]);
   std::sort(bad.begin(), bad.end());
-  result.obtuse_before = static_cast<int64_t>(bad.size());
+  result.obtuse_before = obtuse_at_start;
 
   // The effort each candidate gets: the round's, or more for a triangle
   // that has failed a whole round of operators on its own (FailureHistory).

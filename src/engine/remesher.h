@@ -32,6 +32,13 @@ struct PassProgress {
   int64_t waiting = 0;                  // candidates of this sweep not yet attempted
 };
 
+// One sweep of the first pass's centroid smoothing (see on_smoothing).
+struct SmoothingProgress {
+  int sweep = 0;             // from 0
+  int64_t tried = 0, moved = 0;  // vertices, in this sweep
+  int64_t obtuse = 0;        // bad triangles left after it
+};
+
 struct PassResult {
   Operator op = Operator::Relocation;
   int64_t obtuse_before = 0, obtuse_after = 0;
@@ -74,6 +81,9 @@ class Remesher {
   // Called within a pass after each chunk of candidates (up to 2^18 of
   // them; a huge mesh's first pass takes minutes), at a serial point.
   std::function<void(const PassProgress&)> on_progress;
+  // Called after each sweep of the centroid smoothing that opens the first
+  // pass, at a serial point.
+  std::function<void(const SmoothingProgress&)> on_smoothing;
   // Polled between triangles: true stops the run at the next safe point.
   std::function<bool()> should_stop;
 
@@ -106,6 +116,10 @@ class Remesher {
   // Every escalation of plan_for is reached at this effort; higher plans the same.
   int top_effort() const;
   PassResult run_pass_here(Operator op, PatchChooser* chooser);
+  // Before the first pass's operator: sweeps of centroid smoothing
+  // (kernels/centroid_smoothing.h) over the vertices of the bad triangles,
+  // each sweep class by class of a VertexColoring, each class in parallel.
+  void smooth_bad_neighbourhoods();
   // bad_faces_ after a sweep: the old set and the faces around touched_;
   // `touched_bad` (when given) gets the bad ones among the latter.
   void refresh_bad_faces(std::vector<int32_t>* touched_bad = nullptr);
@@ -123,6 +137,7 @@ class Remesher {
   RemeshReport report_;
   std::chrono::steady_clock::time_point start_;
   bool stopped_ = false;
+  bool smoothed_ = false;  // smooth_bad_neighbourhoods has run
   PatchColoring coloring_;
   std::vector<uint32_t> dirty_;  // vertex slots touched by this coloring's edits
   uint32_t dirty_generation_ = 0;

@@ -16,7 +16,7 @@ void usage(std::FILE* to) {
       "usage: ninety COMMAND ...\n"
       "  remesh IN -o OUT [--max-angle DEG] [--min-angle DEG|auto] [--seed S] [--max-passes N]\n"
       "         [--time-limit SEC] [--report FILE.json] [--threads N] [--darts N] [--schedule S]\n"
-      "         [--relax-after N] [--failures-per-effort N] [--check] [--quiet]\n"
+      "         [--relax-after N] [--failures-per-effort N] [--smoothing-sweeps N] [--check] [--quiet]\n"
       "  stats IN [--json] [--max-angle DEG]\n"
       "  check IN OUT [--max-angle DEG] [--min-angle DEG|auto] [--json]\n"
       "  gen KIND --size N -o OUT [--seed S] [--jitter A] [--input MESH]\n"

@@ -47,7 +47,7 @@ int remesh_command(int argc, char** argv) {
   install_stop_signals();
   Arguments args(argc, argv, 2,
                  {"output", "max-angle", "min-angle", "seed", "max-passes", "time-limit", "report", "threads",
-                  "darts", "schedule", "relax-after", "failures-per-effort"},
+                  "darts", "schedule", "relax-after", "failures-per-effort", "smoothing-sweeps"},
                  {"quiet", "check"});
   if (args.positional().size() != 1) throw InputError("remesh needs exactly one input mesh (ninety remesh IN -o OUT)");
   const std::string in = args.positional()[0];
@@ -67,6 +67,7 @@ int remesh_command(int argc, char** argv) {
   opt.stuck_rounds_before_relaxing = static_cast<int>(args.integer("relax-after", opt.stuck_rounds_before_relaxing, 0, 1000));
   opt.failures_per_effort =
       static_cast<int>(args.integer("failures-per-effort", opt.failures_per_effort, 0, 1000000));
+  opt.smoothing_sweeps = static_cast<int>(args.integer("smoothing-sweeps", opt.smoothing_sweeps, 0, 1000));
   const std::string schedule_name = args.text("schedule", "hybrid");
   // hybrid (the default), fixed, random, learned or a trained policy file
   // (rl/schedule_factory.h); made before any work so a bad name or a
@@ -106,6 +107,12 @@ int remesh_command(int argc, char** argv) {
   // pass takes minutes, and a silent terminal looks like a hang.
   constexpr double kProgressEvery = 5.0;
   auto last_line = std::chrono::steady_clock::now();
+  remesher.on_smoothing = [&](const SmoothingProgress& p) {
+    if (opt.quiet) return;
+    std::fprintf(stderr, "pass    1 smoothing           sweep %d: %lld moved of %lld, %lld obtuse left  %8.2f s\n",
+                 p.sweep + 1, static_cast<long long>(p.moved), static_cast<long long>(p.tried),
+                 static_cast<long long>(p.obtuse), seconds_since(started));
+  };
   remesher.on_progress = [&](const PassProgress& p) {
     if (opt.quiet || seconds_since(last_line) < kProgressEvery) return;
     last_line = std::chrono::steady_clock::now();

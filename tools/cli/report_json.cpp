@@ -30,6 +30,7 @@ nlohmann::json report_to_json(const RemeshReport& r) {
   j["max_angle_bound"] = r.max_angle_bound;
   j["min_angle_bound"] = r.min_angle_bound;
   j["darts"] = r.darts;
+  j["smoothing_moves"] = r.smoothing_moves;
   nlohmann::json ops;
   for (int i = 0; i < kOperatorCount; ++i)
     ops[operator_name(static_cast<Operator>(i))] = {{"attempts", r.operators[i].attempts},

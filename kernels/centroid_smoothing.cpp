@@ -1,0 +1,113 @@
+// The centroid smoothing move (see centroid_smoothing.h).
+#include "kernels/centroid_smoothing.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ninety {
+
+StarQuality star_quality(const CornerMesh& mesh, const VoidRegion& region, Vec3 p, double cos_max) {
+  StarQuality q;
+  const int32_t m = region.edges();
+  for (int32_t i = 0; i < m; ++i) {
+    const Vec3 corner[3] = {position(mesh, region.ring[i]), position(mesh, region.ring[region.ring_next(i)]), p};
+    double low = 1.0, high = -1.0;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 u = corner[(k + 1) % 3] - corner[k], w = corner[(k + 2) % 3] - corner[k];
+      const double cosine = dot(u, w) / std::sqrt(norm2(u) * norm2(w));
+      low = std::min(low, cosine);
+      high = std::max(high, cosine);
+    }
+    q.obtuse += low < cos_max;
+    q.largest_cos = std::min(q.largest_cos, low);
+    q.smallest_cos = std::max(q.smallest_cos, high);
+  }
+  return q;
+}
+
+bool star_improves(const StarQuality& before, const StarQuality& after, double cos_max) {
+  // NaN (a side of no length) fails every comparison: never an improvement.
+  const bool no_worse = after.obtuse <= before.obtuse && after.largest_cos >= std::min(before.largest_cos, cos_max) &&
+                        after.smallest_cos <= before.smallest_cos;
+  const bool better = after.obtuse < before.obtuse || after.largest_cos > before.largest_cos ||
+                      after.smallest_cos < before.smallest_cos;
+  return no_worse && better;
+}
+
+namespace {
+
+// star_improves(before, star_quality(p)) and the angle floor, with an early
+// exit at the first triangle that makes the star worse: most candidate
+// positions fail, and most fail at one of the first triangles.
+bool improves_at(const Vec3* ring, int32_t m, bool closed, Vec3 p, const StarQuality& before, const AngleBounds& bounds) {
+  StarQuality after;
+  const double worst_allowed = std::min(before.largest_cos, bounds.cos_max);
+  const double floor_cos = std::min(before.smallest_cos, bounds.cos_min);
+  for (int32_t i = 0; i < m; ++i) {
+    const Vec3 corner[3] = {ring[i], ring[closed && i + 1 == m ? 0 : i + 1], p};
+    double low = 1.0, high = -1.0;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 u = corner[(k + 1) % 3] - corner[k], w = corner[(k + 2) % 3] - corner[k];
+      const double cosine = dot(u, w) / std::sqrt(norm2(u) * norm2(w));
+      low = std::min(low, cosine);
+      high = std::max(high, cosine);
+    }
+    // Written so that NaN (a side of no length) fails.
+    if (!(low >= worst_allowed) || !(high <= floor_cos)) return false;
+    after.obtuse += low < bounds.cos_max;
+    if (after.obtuse > before.obtuse) return false;
+    after.largest_cos = std::min(after.largest_cos, low);
+    after.smallest_cos = std::max(after.smallest_cos, high);
+  }
+  return star_improves(before, after, bounds.cos_max);
+}
+
+// True when v's last attempt failed and nothing it reads has moved since.
+bool would_fail_again(const CornerMesh& mesh, int32_t v, const VoidRegion& region, const SmoothingStamps& stamps) {
+  const int32_t tried = stamps.tried_at[v];
+  if (tried < 0 || stamps.moved_at[v] >= tried) return false;
+  for (int32_t w : region.ring)
+    if (stamps.moved_at[w] >= tried) return false;
+  for (int32_t o : region.outside)
+    if (o >= 0 && stamps.moved_at[mesh.V[o]] >= tried) return false;
+  return true;
+}
+
+}  // namespace
+
+bool smooth_toward_centroid(OperatorContext& ctx, int32_t v, SmoothingStamps* stamps) {
+  CornerMesh& mesh = ctx.mesh;
+  if (mesh.is_boundary_vertex(v)) return false;
+  thread_local VoidRegion region;  // scratch: a move is a microsecond or two
+  if (!build_star_void(mesh, v, region) || region.interior.size() != 1) return false;
+  if (stamps) {
+    if (would_fail_again(mesh, v, region, *stamps)) return false;
+    stamps->tried_at[v] = stamps->now;
+  }
+  const Vec3 here = position(mesh, v);
+  const StarQuality before = star_quality(mesh, region, here, ctx.bounds.cos_max);
+  thread_local std::vector<Vec3> ring;
+  ring.clear();
+  for (int32_t w : region.ring) ring.push_back(position(mesh, w));
+  // Strict mode only to skip what the relaxed modes measure of the old
+  // star: the move asks the fan for its centre and orientation tests alone.
+  const FanConstraints fan(mesh, region, ctx.bounds, AcceptMode::Strict);
+  const Vec3 toward = fan.center() - here;
+  for (double step : {1.0, 0.5, 0.25, 0.125}) {
+    // v lies on the surface, step * |toward| away from the target.
+    const SurfaceIndex::Closest closest = ctx.surface.closest_point(here + step * toward, step * norm(toward));
+    if (!std::isfinite(closest.distance)) continue;
+    const Vec3 q = closest.point;
+    // Better, no worse, above the angle floor (with its margin), and facing right.
+    if (!improves_at(ring.data(), region.edges(), region.closed, q, before, ctx.bounds)) continue;
+    if (!fan.keeps_orientation(q)) continue;
+    mesh.x[v] = q.x;
+    mesh.y[v] = q.y;
+    mesh.z[v] = q.z;
+    if (stamps) stamps->moved_at[v] = stamps->now;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace ninety
