@@ -62,6 +62,21 @@ bool improves_at(const Vec3* ring, int32_t m, bool closed, Vec3 p, const StarQua
   return star_improves(before, after, bounds.cos_max);
 }
 
+// The centroid of the star's triangles (ring[i], ring[i+1], p) weighted by
+// their areas: the target of tangential smoothing in isotropic remeshing.
+// A star of no area gives NaN, and no candidate on that line passes.
+Vec3 star_area_centroid(const Vec3* ring, int32_t m, Vec3 p) {
+  Vec3 sum;
+  double total = 0;
+  for (int32_t i = 0; i < m; ++i) {
+    const Vec3 a = ring[i], b = ring[i + 1 == m ? 0 : i + 1];
+    const double area = norm(cross(b - a, p - a));
+    sum = sum + (area / 3.0) * (a + b + p);
+    total += area;
+  }
+  return (1.0 / total) * sum;
+}
+
 // True when v's last attempt failed and nothing it reads has moved since.
 bool would_fail_again(const CornerMesh& mesh, int32_t v, const VoidRegion& region, const SmoothingStamps& stamps) {
   const int32_t tried = stamps.tried_at[v];
@@ -92,20 +107,22 @@ bool smooth_toward_centroid(OperatorContext& ctx, int32_t v, SmoothingStamps* st
   // Strict mode only to skip what the relaxed modes measure of the old
   // star: the move asks the fan for its centre and orientation tests alone.
   const FanConstraints fan(mesh, region, ctx.bounds, AcceptMode::Strict);
-  const Vec3 toward = fan.center() - here;
-  for (double step : {1.0, 0.5, 0.25, 0.125}) {
-    // v lies on the surface, step * |toward| away from the target.
-    const SurfaceIndex::Closest closest = ctx.surface.closest_point(here + step * toward, step * norm(toward));
-    if (!std::isfinite(closest.distance)) continue;
-    const Vec3 q = closest.point;
-    // Better, no worse, above the angle floor (with its margin), and facing right.
-    if (!improves_at(ring.data(), region.edges(), region.closed, q, before, ctx.bounds)) continue;
-    if (!fan.keeps_orientation(q)) continue;
-    mesh.x[v] = q.x;
-    mesh.y[v] = q.y;
-    mesh.z[v] = q.z;
-    if (stamps) stamps->moved_at[v] = stamps->now;
-    return true;
+  for (const Vec3 target : {fan.center(), star_area_centroid(ring.data(), region.edges(), here)}) {
+    const Vec3 toward = target - here;
+    for (double step : {1.0, 0.5, 0.25, 0.125}) {
+      // v lies on the surface, step * |toward| away from the target.
+      const SurfaceIndex::Closest closest = ctx.surface.closest_point(here + step * toward, step * norm(toward));
+      if (!std::isfinite(closest.distance)) continue;
+      const Vec3 q = closest.point;
+      // Better, no worse, above the angle floor (with its margin), and facing right.
+      if (!improves_at(ring.data(), region.edges(), region.closed, q, before, ctx.bounds)) continue;
+      if (!fan.keeps_orientation(q)) continue;
+      mesh.x[v] = q.x;
+      mesh.y[v] = q.y;
+      mesh.z[v] = q.z;
+      if (stamps) stamps->moved_at[v] = stamps->now;
+      return true;
+    }
   }
   return false;
 }

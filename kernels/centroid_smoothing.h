@@ -1,8 +1,9 @@
-// Centroid smoothing: a relocation with one deterministic candidate line
+// Centroid smoothing: a relocation with two deterministic candidate lines
 // instead of darts. An interior vertex moves toward the centroid of its
 // ring, projected on the input surface: the whole way, else a half, a
-// quarter or an eighth of it, and the first of these positions that makes
-// its star better without making any of it worse is kept:
+// quarter or an eighth of it; then likewise toward the area-weighted
+// centroid of its star's triangles. The first of these positions that
+// makes its star better without making any of it worse is kept:
 //   - no more obtuse triangles in the star;
 //   - its largest angle no larger (or every angle within the bound);
 //   - its smallest angle no smaller;
@@ -11,7 +12,7 @@
 // So it keeps the quality contract the way the
 // partial-improvement mode does, and it never lowers a local minimum angle.
 //
-// A move costs up to four closest-point queries and no dart. On
+// A move costs up to eight closest-point queries and no dart. On
 // marching-cubes meshes, where the operators' darts spend most of a run,
 // four sweeps of it over the vertices of the obtuse triangles fix three in
 // four of them (see Remesher::smooth_bad_neighbourhoods and the README).
