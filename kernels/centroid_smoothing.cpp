@@ -110,7 +110,7 @@ bool smooth_toward_centroid(OperatorContext& ctx, int32_t v, SmoothingStamps* st
   for (const Vec3 target : {fan.center(), star_area_centroid(ring.data(), region.edges(), here)}) {
     const Vec3 toward = target - here;
     for (double step : {1.0, 0.5, 0.25, 0.125}) {
-      // v lies on the surface, step * |toward| away from the target.
+      // v lies on the surface, step * |toward| from the point asked about.
       const SurfaceIndex::Closest closest = ctx.surface.closest_point(here + step * toward, step * norm(toward));
       if (!std::isfinite(closest.distance)) continue;
       const Vec3 q = closest.point;

@@ -9,13 +9,13 @@
 //   - its smallest angle no smaller;
 //   - at least one of the three strictly better;
 // and the angle floor, orientation and crease bounds of every relocation.
-// So it keeps the quality contract the way the
-// partial-improvement mode does, and it never lowers a local minimum angle.
+// So it keeps the quality contract the way the partial-improvement mode
+// does, and it never lowers a star's smallest angle.
 //
 // A move costs up to eight closest-point queries and no dart. On
 // marching-cubes meshes, where the operators' darts spend most of a run,
-// four sweeps of it over the vertices of the obtuse triangles fix three in
-// four of them (see Remesher::smooth_bad_neighbourhoods and the README).
+// four sweeps of it over the vertices of the obtuse triangles fix four in
+// five of them (see Remesher::smooth_bad_neighbourhoods and the README).
 #pragma once
 #include <cstdint>
 

@@ -35,7 +35,9 @@ struct PassProgress {
 // One sweep of the first pass's centroid smoothing (see on_smoothing).
 struct SmoothingProgress {
   int sweep = 0;             // from 0
-  int64_t tried = 0, moved = 0;  // vertices, in this sweep
+  // Vertices on a bad triangle in this sweep (repeats known to fail
+  // included), and those of them that moved.
+  int64_t tried = 0, moved = 0;
   int64_t obtuse = 0;        // bad triangles left after it
 };
 
@@ -118,7 +120,8 @@ class Remesher {
   PassResult run_pass_here(Operator op, PatchChooser* chooser);
   // Before the first pass's operator: sweeps of centroid smoothing
   // (kernels/centroid_smoothing.h) over the vertices of the bad triangles,
-  // each sweep class by class of a VertexColoring, each class in parallel.
+  // each sweep color by color of a VertexBlockColoring, a color's blocks
+  // in parallel.
   void smooth_bad_neighbourhoods();
   // bad_faces_ after a sweep: the old set and the faces around touched_;
   // `touched_bad` (when given) gets the bad ones among the latter.
