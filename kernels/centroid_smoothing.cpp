@@ -6,18 +6,32 @@
 
 namespace ninety {
 
+namespace {
+
+// The cosines of triangle (a, b, c)'s largest angle (low) and smallest
+// angle (high). A side of no length makes its cosines NaN, which min and
+// max pass over; such a point is refused by the orientation test (a
+// triangle of no area has no normal).
+void cosine_extremes(Vec3 a, Vec3 b, Vec3 c, double& low, double& high) {
+  const Vec3 corner[3] = {a, b, c};
+  low = 1.0;
+  high = -1.0;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 u = corner[(k + 1) % 3] - corner[k], w = corner[(k + 2) % 3] - corner[k];
+    const double cosine = dot(u, w) / std::sqrt(norm2(u) * norm2(w));
+    low = std::min(low, cosine);
+    high = std::max(high, cosine);
+  }
+}
+
+}  // namespace
+
 StarQuality star_quality(const CornerMesh& mesh, const VoidRegion& region, Vec3 p, double cos_max) {
   StarQuality q;
   const int32_t m = region.edges();
   for (int32_t i = 0; i < m; ++i) {
-    const Vec3 corner[3] = {position(mesh, region.ring[i]), position(mesh, region.ring[region.ring_next(i)]), p};
-    double low = 1.0, high = -1.0;
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 u = corner[(k + 1) % 3] - corner[k], w = corner[(k + 2) % 3] - corner[k];
-      const double cosine = dot(u, w) / std::sqrt(norm2(u) * norm2(w));
-      low = std::min(low, cosine);
-      high = std::max(high, cosine);
-    }
+    double low, high;
+    cosine_extremes(position(mesh, region.ring[i]), position(mesh, region.ring[region.ring_next(i)]), p, low, high);
     q.obtuse += low < cos_max;
     q.largest_cos = std::min(q.largest_cos, low);
     q.smallest_cos = std::max(q.smallest_cos, high);
@@ -26,7 +40,6 @@ StarQuality star_quality(const CornerMesh& mesh, const VoidRegion& region, Vec3 
 }
 
 bool star_improves(const StarQuality& before, const StarQuality& after, double cos_max) {
-  // NaN (a side of no length) fails every comparison: never an improvement.
   const bool no_worse = after.obtuse <= before.obtuse && after.largest_cos >= std::min(before.largest_cos, cos_max) &&
                         after.smallest_cos <= before.smallest_cos;
   const bool better = after.obtuse < before.obtuse || after.largest_cos > before.largest_cos ||
@@ -44,15 +57,8 @@ bool improves_at(const Vec3* ring, int32_t m, bool closed, Vec3 p, const StarQua
   const double worst_allowed = std::min(before.largest_cos, bounds.cos_max);
   const double floor_cos = std::min(before.smallest_cos, bounds.cos_min);
   for (int32_t i = 0; i < m; ++i) {
-    const Vec3 corner[3] = {ring[i], ring[closed && i + 1 == m ? 0 : i + 1], p};
-    double low = 1.0, high = -1.0;
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 u = corner[(k + 1) % 3] - corner[k], w = corner[(k + 2) % 3] - corner[k];
-      const double cosine = dot(u, w) / std::sqrt(norm2(u) * norm2(w));
-      low = std::min(low, cosine);
-      high = std::max(high, cosine);
-    }
-    // Written so that NaN (a side of no length) fails.
+    double low, high;
+    cosine_extremes(ring[i], ring[closed && i + 1 == m ? 0 : i + 1], p, low, high);
     if (!(low >= worst_allowed) || !(high <= floor_cos)) return false;
     after.obtuse += low < bounds.cos_max;
     if (after.obtuse > before.obtuse) return false;

@@ -14,47 +14,15 @@
 #include "generate/implicit_shapes.h"
 #include "kernels/centroid_smoothing.h"
 #include "mesh/corner_mesh_integrity.h"
+#include "operator_bench.h"
 #include "test_support.h"
 
 using namespace ninety;
 
 namespace {
 
-// A mesh that is its own input surface, with the bounds of a run on it.
-struct Bench {
-  FlatMesh flat;
-  std::unique_ptr<SurfaceIndex> surface;
-  CornerMesh mesh;
-  BoundaryTrack track;
-  AngleBounds bounds;
-  explicit Bench(FlatMesh f, double min_angle = 0.0) : flat(std::move(f)), surface(new SurfaceIndex(flat)) {
-    mesh = CornerMesh::from_flat(flat);
-    track.init(mesh, *surface);
-    bounds.max_angle = 90;
-    bounds.min_angle = min_angle;
-    bounds.finalize();
-  }
-  OperatorContext context() { return OperatorContext{mesh, *surface, track, bounds, SamplerOptions{}}; }
-};
-
-struct MeshAngles {
-  int64_t bad = 0;
-  double min_angle = 180;
-};
-
-MeshAngles measure(const CornerMesh& m, double cos_max) {
-  MeshAngles a;
-  for (int32_t t = 0; t < m.face_slots(); ++t) {
-    if (!m.face_alive(t)) continue;
-    Vec3 p[3];
-    for (int k = 0; k < 3; ++k) p[k] = position(m, m.V[3 * t + k]);
-    double ang[3];
-    triangle_angles(p[0], p[1], p[2], ang);
-    a.min_angle = std::min({a.min_angle, ang[0], ang[1], ang[2]});
-    a.bad += is_bad_triangle(p[0], p[1], p[2], cos_max);
-  }
-  return a;
-}
+using Bench = test::OperatorBench;
+using test::MeshAngles;
 
 // The star of v as the smoothing move compares it.
 StarQuality star_of(const CornerMesh& mesh, int32_t v, double cos_max) {
@@ -74,11 +42,11 @@ TEST_CASE("smoothing: a displaced lattice vertex goes back to its ring's centroi
   f.x[v] += 0.42;
   f.y[v] += 0.12;
   Bench b(f);
-  REQUIRE(measure(b.mesh, b.bounds.cos_max).bad > 0);
+  REQUIRE(test::measure_angles(b.mesh, b.bounds.cos_max).bad > 0);
   auto ctx = b.context();
   REQUIRE(smooth_toward_centroid(ctx, v));
   CHECK(check_corner_mesh(b.mesh).empty());
-  CHECK(measure(b.mesh, b.bounds.cos_max).bad == 0);
+  CHECK(test::measure_angles(b.mesh, b.bounds.cos_max).bad == 0);
   // Its ring is a regular hexagon about the lattice point: the whole step.
   CHECK(b.mesh.x[v] == Approx(x0).margin(1e-12));
   CHECK(b.mesh.y[v] == Approx(y0).margin(1e-12));
@@ -128,7 +96,7 @@ TEST_CASE("smoothing: a move that would lower the star's smallest angle is refus
 TEST_CASE("smoothing: every committed move keeps the contract on a marching-cubes sphere", "[smoothing][property]") {
   const FlatMesh input = mc_sphere();
   Bench b(input);
-  const MeshAngles start = measure(b.mesh, b.bounds.cos_max);
+  const MeshAngles start = test::measure_angles(b.mesh, b.bounds.cos_max);
   b.bounds.min_angle = start.min_angle;  // the run's floor: the input's own minimum
   b.bounds.finalize();
   REQUIRE(start.bad > 0);
@@ -148,7 +116,7 @@ TEST_CASE("smoothing: every committed move keeps the contract on a marching-cube
       CHECK(after.obtuse <= before.obtuse);
       CHECK(after.largest_cos >= std::min(before.largest_cos, b.bounds.cos_max));
       CHECK(after.smallest_cos <= before.smallest_cos);
-      const MeshAngles now = measure(b.mesh, b.bounds.cos_max);
+      const MeshAngles now = test::measure_angles(b.mesh, b.bounds.cos_max);
       CHECK(now.bad <= bad);
       CHECK(now.min_angle >= start.min_angle);
       bad = now.bad;

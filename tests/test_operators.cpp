@@ -14,39 +14,14 @@
 #include "kernels/edge_flip.h"
 #include "kernels/operator.h"
 #include "mesh/corner_mesh_integrity.h"
+#include "operator_bench.h"
 #include "test_support.h"
 
 using namespace ninety;
 
 namespace {
 
-// A planar configuration that is also its own input surface.
-struct Bench {
-  FlatMesh flat;
-  std::unique_ptr<SurfaceIndex> surface;
-  CornerMesh mesh;
-  BoundaryTrack track;
-  AngleBounds bounds;
-  explicit Bench(FlatMesh f, double min_angle = 0.0) : flat(std::move(f)), surface(new SurfaceIndex(flat)) {
-    mesh = CornerMesh::from_flat(flat);
-    track.init(mesh, *surface);
-    bounds.max_angle = 90;
-    bounds.min_angle = min_angle;
-    bounds.finalize();
-  }
-  // A working mesh `f` whose vertices lie on the separate input surface `input`.
-  // Its boundary lies inside the input surface, on no input boundary
-  // segment, so its boundary vertices never move (BoundaryTrack::init
-  // would take the working mesh for the input).
-  Bench(const FlatMesh& f, FlatMesh input, double min_angle) : flat(std::move(input)), surface(new SurfaceIndex(flat)) {
-    mesh = CornerMesh::from_flat(f);
-    track.segment_of_vertex.assign(static_cast<std::size_t>(mesh.vertex_slots()), -1);
-    bounds.max_angle = 90;
-    bounds.min_angle = min_angle;
-    bounds.finalize();
-  }
-  OperatorContext context() { return OperatorContext{mesh, *surface, track, bounds, SamplerOptions{}}; }
-};
+using Bench = test::OperatorBench;
 
 int64_t bad_count(const CornerMesh& m, double cos_max) {
   int64_t n = 0;

@@ -13,30 +13,14 @@
 #include "io/read_mesh.h"
 #include "kernels/operator.h"
 #include "mesh/corner_mesh_integrity.h"
+#include "operator_bench.h"
 #include "test_support.h"
 
 using namespace ninety;
 
 namespace {
 
-struct Angles {
-  int64_t bad = 0;
-  double min_angle = 180;
-};
-
-Angles measure(const CornerMesh& m, double cos_max) {
-  Angles a;
-  for (int32_t t = 0; t < m.face_slots(); ++t) {
-    if (!m.face_alive(t)) continue;
-    Vec3 p[3];
-    for (int k = 0; k < 3; ++k) p[k] = position(m, m.V[3 * t + k]);
-    double ang[3];
-    triangle_angles(p[0], p[1], p[2], ang);
-    a.min_angle = std::min({a.min_angle, ang[0], ang[1], ang[2]});
-    if (is_bad_triangle(p[0], p[1], p[2], cos_max)) ++a.bad;
-  }
-  return a;
-}
+using Angles = test::MeshAngles;
 
 struct Stats {
   int64_t attempts = 0, commits = 0;
@@ -72,7 +56,7 @@ Stats run_checked(const FlatMesh& input, int rounds, int max_attempts_per_pass, 
   track.init(mesh, surface);
   AngleBounds bounds;
   bounds.max_angle = 90;
-  bounds.min_angle = floor >= 0 ? floor : measure(mesh, 0.0).min_angle;
+  bounds.min_angle = floor >= 0 ? floor : test::measure_angles(mesh, 0.0).min_angle;
   bounds.finalize();
   const double floor_angle = bounds.min_angle;
   const double cos_bad = cos_degrees(90.0);
@@ -90,7 +74,7 @@ Stats run_checked(const FlatMesh& input, int rounds, int max_attempts_per_pass, 
       if (static_cast<int>(bad.size()) > max_attempts_per_pass) bad.resize(static_cast<std::size_t>(max_attempts_per_pass));
       for (int32_t t : bad) {
         if (!mesh.face_alive(t)) continue;
-        const Angles before = measure(mesh, cos_bad);
+        const Angles before = test::measure_angles(mesh, cos_bad);
         const test::Snapshot snapshot(mesh);
         RandomStream rng(11, static_cast<uint64_t>(round * kMoves + o), static_cast<uint64_t>(t));
         ++stats.attempts;
@@ -104,7 +88,7 @@ Stats run_checked(const FlatMesh& input, int rounds, int max_attempts_per_pass, 
         ++commits_by_move[static_cast<std::size_t>(o)];
         INFO(move_name(o) << " committed on triangle " << t);
         REQUIRE(check_corner_mesh(mesh) == "");
-        const Angles after = measure(mesh, cos_bad);
+        const Angles after = test::measure_angles(mesh, cos_bad);
         REQUIRE(after.bad <= before.bad);
         REQUIRE(after.min_angle >= floor_angle - 1e-9);
         REQUIRE(after.min_angle > 0.0);
