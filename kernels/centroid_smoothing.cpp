@@ -26,16 +26,19 @@ void cosine_extremes(Vec3 a, Vec3 b, Vec3 c, double& low, double& high) {
 
 }  // namespace
 
+void include_triangle(StarQuality& q, Vec3 a, Vec3 b, Vec3 c, double cos_max) {
+  double low, high;
+  cosine_extremes(a, b, c, low, high);
+  q.obtuse += low < cos_max;
+  q.largest_cos = std::min(q.largest_cos, low);
+  q.smallest_cos = std::max(q.smallest_cos, high);
+}
+
 StarQuality star_quality(const CornerMesh& mesh, const VoidRegion& region, Vec3 p, double cos_max) {
   StarQuality q;
   const int32_t m = region.edges();
-  for (int32_t i = 0; i < m; ++i) {
-    double low, high;
-    cosine_extremes(position(mesh, region.ring[i]), position(mesh, region.ring[region.ring_next(i)]), p, low, high);
-    q.obtuse += low < cos_max;
-    q.largest_cos = std::min(q.largest_cos, low);
-    q.smallest_cos = std::max(q.smallest_cos, high);
-  }
+  for (int32_t i = 0; i < m; ++i)
+    include_triangle(q, position(mesh, region.ring[i]), position(mesh, region.ring[region.ring_next(i)]), p, cos_max);
   return q;
 }
 
@@ -47,12 +50,9 @@ bool star_improves(const StarQuality& before, const StarQuality& after, double c
   return no_worse && better;
 }
 
-namespace {
-
-// star_improves(before, star_quality(p)) and the angle floor, with an early
-// exit at the first triangle that makes the star worse: most candidate
-// positions fail, and most fail at one of the first triangles.
-bool improves_at(const Vec3* ring, int32_t m, bool closed, Vec3 p, const StarQuality& before, const AngleBounds& bounds) {
+// An early exit at the first triangle that makes the star worse: most
+// candidate positions fail, and most fail at one of the first triangles.
+bool star_improves_at(const Vec3* ring, int32_t m, bool closed, Vec3 p, const StarQuality& before, const AngleBounds& bounds) {
   StarQuality after;
   const double worst_allowed = std::min(before.largest_cos, bounds.cos_max);
   const double floor_cos = std::min(before.smallest_cos, bounds.cos_min);
@@ -67,6 +67,8 @@ bool improves_at(const Vec3* ring, int32_t m, bool closed, Vec3 p, const StarQua
   }
   return star_improves(before, after, bounds.cos_max);
 }
+
+namespace {
 
 // The centroid of the star's triangles (ring[i], ring[i+1], p) weighted by
 // their areas: the target of tangential smoothing in isotropic remeshing.
@@ -105,14 +107,24 @@ bool smooth_toward_centroid(OperatorContext& ctx, int32_t v, SmoothingStamps* st
     if (would_fail_again(mesh, v, region, *stamps)) return false;
     stamps->tried_at[v] = stamps->now;
   }
+  const StarQuality before = star_quality(mesh, region, position(mesh, v), ctx.bounds.cos_max);
+  if (!smooth_from(ctx, v, region, before, false)) return false;
+  if (stamps) stamps->moved_at[v] = stamps->now;
+  return true;
+}
+
+bool smooth_from(OperatorContext& ctx, int32_t v, const VoidRegion& region, const StarQuality& before, bool may_stay) {
+  CornerMesh& mesh = ctx.mesh;
   const Vec3 here = position(mesh, v);
-  const StarQuality before = star_quality(mesh, region, here, ctx.bounds.cos_max);
   thread_local std::vector<Vec3> ring;
   ring.clear();
   for (int32_t w : region.ring) ring.push_back(position(mesh, w));
   // Strict mode only to skip what the relaxed modes measure of the old
   // star: the move asks the fan for its centre and orientation tests alone.
   const FanConstraints fan(mesh, region, ctx.bounds, AcceptMode::Strict);
+  if (may_stay && star_improves_at(ring.data(), region.edges(), region.closed, here, before, ctx.bounds) &&
+      fan.keeps_orientation(here))
+    return true;
   for (const Vec3 target : {fan.center(), star_area_centroid(ring.data(), region.edges(), here)}) {
     const Vec3 toward = target - here;
     for (double step : {1.0, 0.5, 0.25, 0.125}) {
@@ -121,12 +133,11 @@ bool smooth_toward_centroid(OperatorContext& ctx, int32_t v, SmoothingStamps* st
       if (!std::isfinite(closest.distance)) continue;
       const Vec3 q = closest.point;
       // Better, no worse, above the angle floor (with its margin), and facing right.
-      if (!improves_at(ring.data(), region.edges(), region.closed, q, before, ctx.bounds)) continue;
+      if (!star_improves_at(ring.data(), region.edges(), region.closed, q, before, ctx.bounds)) continue;
       if (!fan.keeps_orientation(q)) continue;
       mesh.x[v] = q.x;
       mesh.y[v] = q.y;
       mesh.z[v] = q.z;
-      if (stamps) stamps->moved_at[v] = stamps->now;
       return true;
     }
   }

@@ -33,8 +33,17 @@ struct StarQuality {
 };
 StarQuality star_quality(const CornerMesh& mesh, const VoidRegion& region, Vec3 p, double cos_max);
 
+// Adds triangle (a, b, c) to what q describes.
+void include_triangle(StarQuality& q, Vec3 a, Vec3 b, Vec3 c, double cos_max);
+
 // True when `after` is better than `before` and nowhere worse, as above.
 bool star_improves(const StarQuality& before, const StarQuality& after, double cos_max);
+
+// star_improves(before, the triangles (ring[i], ring[i+1], p)) and each of
+// them above the angle floor (the bounds' cos_min); `closed`: the last
+// ring vertex joins the first.
+bool star_improves_at(const Vec3* ring, int32_t m, bool closed, Vec3 p, const StarQuality& before,
+                      const AngleBounds& bounds);
 
 // When each attempt and move happened, per vertex slot (-1: never), for
 // sweeps that try the same vertices again: a vertex whose last attempt
@@ -55,5 +64,13 @@ struct SmoothingStamps {
 // within two edges of v: vertices three edges apart may move at the same
 // time.
 bool smooth_toward_centroid(OperatorContext& ctx, int32_t v, SmoothingStamps* stamps = nullptr);
+
+// The move's search against a given baseline: `before` describes the
+// triangles that v's star (`region`, built on the mesh as it is) replaces,
+// which need not be v's star itself (a flip just before the move changed
+// it). With `may_stay`, v's current position is the first candidate. True
+// when v's star at its (new or current) position improves on `before`;
+// writes v's position only.
+bool smooth_from(OperatorContext& ctx, int32_t v, const VoidRegion& region, const StarQuality& before, bool may_stay);
 
 }  // namespace ninety

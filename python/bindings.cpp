@@ -85,6 +85,8 @@ py::dict report_dict(const ninety::Report& r) {
   d["min_angle_bound"] = r.min_angle_bound;
   d["darts"] = r.darts;
   d["smoothing_moves"] = r.smoothing_moves;
+  d["sliver_collapses"] = r.sliver_collapses;
+  d["rigid_flips"] = r.rigid_flips;
   py::dict ops;
   for (const auto& op : r.operators) {
     py::dict counts;

@@ -43,7 +43,7 @@ TEST_CASE("api: the C++ examples of docs/api.md run as documented", "[api]") {
   CHECK(report.out.obtuse == 0);
   CHECK(report.in.obtuse == 1035);
   CHECK(report.in.faces == 8282);
-  CHECK(report.out.faces == 8158);  // the default schedule (hybrid)
+  CHECK(report.out.faces == 8170);  // the default schedule (hybrid)
 
   ninety::Stats s = ninety::stats(V2, F2);
   CHECK(s.obtuse == 0);
@@ -65,7 +65,7 @@ TEST_CASE("api: the C++ examples of docs/api.md run as documented", "[api]") {
     ninety::Stats es = ninety::stats(EV2, EF2, 90.0);
     CHECK(r.done());
     CHECK(es.obtuse == 0);
-    CHECK(EF2.rows() == 8158);
+    CHECK(EF2.rows() == 8170);
   }
 
   // "Errors"

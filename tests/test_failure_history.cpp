@@ -46,6 +46,9 @@ TEST_CASE("failure history: a triangle that fails a round gets the next effort o
   const FlatMesh input = generate::isosurface(generate::Shape::Sphere, 10, 3);
   RemeshOptions options;
   options.quiet = true;
+  // Without the opening clean-up and smoothing: with them, the first round
+  // fixes every triangle of this sphere, and nothing fails to escalate.
+  options.smoothing_sweeps = 0;
   Remesher remesher(input, options);
   for (int k = 0; k < kOperatorCount; ++k) remesher.run_pass(static_cast<Operator>(k));
   // The round's effort is still the first one's (end_pass was not called).

@@ -97,6 +97,8 @@ struct Report {
   std::vector<OperatorReport> operators;  // the five operators, in schedule order
   std::int64_t darts = 0;
   std::int64_t smoothing_moves = 0;  // vertices moved by the centroid smoothing, all sweeps
+  std::int64_t sliver_collapses = 0;  // short edges of slivers collapsed by the clean-up before it
+  std::int64_t rigid_flips = 0;       // rigid vertices given a neighbour by that clean-up
   bool done() const { return stop_reason == "non-obtuse"; }
 };
 

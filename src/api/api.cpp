@@ -147,6 +147,8 @@ Report report(const RemeshReport& r) {
                              r.operators[static_cast<std::size_t>(i)].successes});
   out.darts = r.darts;
   out.smoothing_moves = r.smoothing_moves;
+  out.sliver_collapses = r.sliver_collapses;
+  out.rigid_flips = r.rigid_flips;
   return out;
 }
 

@@ -39,9 +39,15 @@ struct RemeshOptions {
   int sweeps_per_pass = 4;  // a pass retries what its own edits touched, at most this many sweeps in all
   double sweep_success_share = 0.1;  // ... while a sweep fixes at least this share of its attempts
   // Sweeps of centroid smoothing over the vertices of the bad triangles
-  // before the first pass's operator (0: none). See the README for what
-  // 0..6 do on marching-cubes meshes and the data set.
+  // before the first pass's operator (0: none, and no clean-up before
+  // them either). See the README for what 0..6 do on marching-cubes meshes
+  // and the data set.
   int smoothing_sweeps = 4;
+  // The clean-up before those sweeps collapses the short edge of each
+  // triangle near a bad one whose smallest angle is below this (0: none).
+  // 3 degrees: on the 27 generated meshes 6 was slower and left a
+  // triangle; see the README.
+  double sliver_degrees = 3.0;
   double vertex_budget = 0.04;  // ejections stop below (1 - b), injections above (1 + b) times the input's vertices
 };
 
@@ -65,6 +71,8 @@ struct RemeshReport {
   std::array<OperatorCounters, kOperatorCount> operators{};
   int64_t darts = 0;
   int64_t smoothing_moves = 0;  // vertices moved by the centroid smoothing, all sweeps
+  int64_t sliver_collapses = 0;  // short edges collapsed by the clean-up before it
+  int64_t rigid_flips = 0;       // rigid vertices given a neighbour by the clean-up
 };
 
 }  // namespace ninety

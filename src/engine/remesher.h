@@ -41,6 +41,14 @@ struct SmoothingProgress {
   int64_t obtuse = 0;        // bad triangles left after it
 };
 
+// The topological clean-up that opens the first pass, before its
+// smoothing sweeps (see on_cleanup).
+struct CleanupProgress {
+  int64_t slivers = 0, collapsed = 0;  // short edges tried, and collapsed
+  int64_t rigid = 0, flipped = 0;      // rigid vertices tried, and flipped
+  int64_t obtuse = 0;                  // bad triangles left after it
+};
+
 struct PassResult {
   Operator op = Operator::Relocation;
   int64_t obtuse_before = 0, obtuse_after = 0;
@@ -86,6 +94,8 @@ class Remesher {
   // Called after each sweep of the centroid smoothing that opens the first
   // pass, at a serial point.
   std::function<void(const SmoothingProgress&)> on_smoothing;
+  // Called once after the clean-up before the smoothing, at a serial point.
+  std::function<void(const CleanupProgress&)> on_cleanup;
   // Polled between triangles: true stops the run at the next safe point.
   std::function<bool()> should_stop;
 
@@ -123,6 +133,14 @@ class Remesher {
   // each sweep color by color of a VertexBlockColoring, a color's blocks
   // in parallel.
   void smooth_bad_neighbourhoods();
+  // Its opening clean-up (engine/rigid_cleanup.cpp), each step on the mesh
+  // near the bad triangles (`on_bad`: per vertex slot, on a bad triangle),
+  // one vertex or edge after the other in slot order: the short edges of
+  // slivers collapsed (kernels/short_edge_collapse.h), then rigid vertices
+  // given a neighbour (kernels/valence_raising_flip.h). Each adds the
+  // vertices it changed to `changed` and returns the number of its moves.
+  int64_t collapse_slivers(const std::vector<uint8_t>& on_bad, std::vector<int32_t>& changed, int64_t& tried);
+  int64_t flip_rigid_vertices(const std::vector<uint8_t>& on_bad, std::vector<int32_t>& changed, int64_t& tried);
   // bad_faces_ after a sweep: the old set and the faces around touched_;
   // `touched_bad` (when given) gets the bad ones among the latter.
   void refresh_bad_faces(std::vector<int32_t>* touched_bad = nullptr);

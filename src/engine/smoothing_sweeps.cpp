@@ -13,9 +13,9 @@ namespace ninety {
 void Remesher::smooth_bad_neighbourhoods() {
   smoothed_ = true;
   if (options_.smoothing_sweeps <= 0 || bad_faces_.empty()) return;
-  // The vertices of the bad triangles, in slot order, colored once: a move
-  // changes no topology. A later sweep takes those of them that are still
-  // on a bad triangle.
+  // The vertices of the bad triangles, in slot order, colored once (after
+  // the clean-up): a move changes no topology. A later sweep takes those of
+  // them that are still on a bad triangle.
   std::vector<uint8_t> on_bad(static_cast<std::size_t>(mesh_.vertex_slots()), 0);
   auto mark_vertices_of_bad_faces = [&] {
     std::fill(on_bad.begin(), on_bad.end(), 0);
@@ -23,6 +23,28 @@ void Remesher::smooth_bad_neighbourhoods() {
       for (int k = 0; k < 3; ++k) on_bad[static_cast<std::size_t>(mesh_.V[3 * t + k])] = 1;
   };
   mark_vertices_of_bad_faces();
+  // The clean-up first: it changes the topology the coloring is built on,
+  // and the sweeps then move the vertices it changed.
+  CleanupProgress cleanup;
+  std::vector<int32_t> changed;
+  auto refresh_after = [&](int64_t moves) {
+    if (moves == 0) return;
+    mark_touched(changed.data(), changed.data() + changed.size());
+    changed.clear();
+    refresh_bad_faces();
+    on_bad.assign(static_cast<std::size_t>(mesh_.vertex_slots()), 0);
+    mark_vertices_of_bad_faces();
+  };
+  cleanup.collapsed = collapse_slivers(on_bad, changed, cleanup.slivers);
+  refresh_after(cleanup.collapsed);
+  cleanup.flipped = flip_rigid_vertices(on_bad, changed, cleanup.rigid);
+  refresh_after(cleanup.flipped);
+  cleanup.obtuse = static_cast<int64_t>(bad_faces_.size());
+  report_.sliver_collapses += cleanup.collapsed;
+  report_.rigid_flips += cleanup.flipped;
+  if (on_cleanup) on_cleanup(cleanup);
+  if (bad_faces_.empty() || out_of_time() || (should_stop && should_stop())) return;
+
   std::vector<int32_t> vertices;
   for (int32_t v = 0; v < mesh_.vertex_slots(); ++v)
     if (on_bad[static_cast<std::size_t>(v)]) vertices.push_back(v);

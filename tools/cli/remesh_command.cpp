@@ -113,6 +113,12 @@ int remesh_command(int argc, char** argv) {
                  p.sweep + 1, static_cast<long long>(p.moved), static_cast<long long>(p.tried),
                  static_cast<long long>(p.obtuse), seconds_since(started));
   };
+  remesher.on_cleanup = [&](const CleanupProgress& p) {
+    if (opt.quiet) return;
+    std::fprintf(stderr, "pass    1 clean-up            %lld of %lld slivers collapsed, %lld of %lld rigid vertices flipped, %lld obtuse left  %8.2f s\n",
+                 static_cast<long long>(p.collapsed), static_cast<long long>(p.slivers), static_cast<long long>(p.flipped),
+                 static_cast<long long>(p.rigid), static_cast<long long>(p.obtuse), seconds_since(started));
+  };
   remesher.on_progress = [&](const PassProgress& p) {
     if (opt.quiet || seconds_since(last_line) < kProgressEvery) return;
     last_line = std::chrono::steady_clock::now();

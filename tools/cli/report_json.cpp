@@ -31,6 +31,8 @@ nlohmann::json report_to_json(const RemeshReport& r) {
   j["min_angle_bound"] = r.min_angle_bound;
   j["darts"] = r.darts;
   j["smoothing_moves"] = r.smoothing_moves;
+  j["sliver_collapses"] = r.sliver_collapses;
+  j["rigid_flips"] = r.rigid_flips;
   nlohmann::json ops;
   for (int i = 0; i < kOperatorCount; ++i)
     ops[operator_name(static_cast<Operator>(i))] = {{"attempts", r.operators[i].attempts},
