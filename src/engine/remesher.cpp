@@ -371,10 +371,12 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
   for (int e = 0; e <= top_effort(); ++e) plans.push_back(plan_for(e));
   const uint64_t pass_key = static_cast<uint64_t>(state_.operator_pass);
   // Keep the vertex count near the input's: a remesher that halves or
-  // doubles the mesh has changed the user's resolution.
+  // doubles the mesh has changed the user's resolution. The vertices the
+  // clean-up merged with a near-duplicate are no part of it (on marching-
+  // cubes meshes they were 3-4% of all, nearly the whole budget).
   auto removes = [](Operator o) { return o == Operator::Ejection || o == Operator::AttractorEjection; };
   auto adds = [](Operator o) { return o == Operator::Injection || o == Operator::RepellerInjection; };
-  const double v_in = static_cast<double>(report_.in.vertices);
+  const double v_in = static_cast<double>(report_.in.vertices - report_.sliver_collapses);
   auto budget = [&](Operator o) -> int64_t {
     const double v = mesh_.live_vertices();
     if (removes(o)) return static_cast<int64_t>(std::floor(v - (1.0 - options_.vertex_budget) * v_in));

@@ -1,0 +1,237 @@
+// The topological clean-up that opens the first pass: the short-edge
+// collapse (kernels/short_edge_collapse.h), the valence-raising flip
+// (kernels/valence_raising_flip.h) and the engine's use of both. Unit
+// cases on lattices, the contract after every committed move on a
+// marching-cubes sphere, and the engine's report.
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "engine/remesher.h"
+#include "engine/schedule.h"
+#include "generate/implicit_shapes.h"
+#include "kernels/centroid_smoothing.h"
+#include "kernels/edge_flip.h"
+#include "kernels/short_edge_collapse.h"
+#include "kernels/valence_raising_flip.h"
+#include "mesh/corner_mesh_integrity.h"
+#include "operator_bench.h"
+#include "test_support.h"
+
+using namespace ninety;
+
+namespace {
+
+using Bench = test::OperatorBench;
+using test::MeshAngles;
+
+constexpr int kRows = 7, kCols = 7;
+constexpr int32_t kCentre = 3 * kCols + 3;
+
+// The corner facing edge (u, w), in a triangle that has it.
+int32_t corner_facing(const CornerMesh& mesh, int32_t u, int32_t w) {
+  for (int32_t c = 0; c < 3 * mesh.face_slots(); ++c)
+    if (mesh.V[CornerMesh::next(c)] == u && mesh.V[CornerMesh::prev(c)] == w) return c;
+  return -1;
+}
+
+// The ring of v, in order.
+std::vector<int32_t> ring_of(const CornerMesh& mesh, int32_t v) {
+  std::vector<int32_t> corners, ring;
+  mesh.corners_around(v, corners);
+  for (int32_t c : corners) ring.push_back(mesh.V[CornerMesh::next(c)]);
+  return ring;
+}
+
+FlatMesh mc_sphere() { return generate::isosurface(generate::Shape::Sphere, 14, 3); }
+
+}  // namespace
+
+TEST_CASE("valence flip: a lattice vertex left with four triangles gets a fifth neighbour back", "[cleanup]") {
+  Bench b(test::triangle_lattice(kRows, kCols));
+  // Two spokes of the centre flipped away: four triangles, two of its
+  // angles 120 degrees.
+  const std::vector<int32_t> ring = ring_of(b.mesh, kCentre);
+  REQUIRE(ring.size() == 6);
+  for (int32_t a : {ring[0], ring[3]}) {
+    FlipRecord record;
+    REQUIRE(flip_edge(b.mesh, corner_facing(b.mesh, kCentre, a), b.bounds, record));
+  }
+  REQUIRE(b.mesh.valence(kCentre) == 4);
+  const MeshAngles before = test::measure_angles(b.mesh, b.bounds.cos_max);
+  REQUIRE(before.bad > 0);
+  auto ctx = b.context();
+  std::array<int32_t, 4> changed{};
+  REQUIRE(raise_valence_by_flip(ctx, kCentre, &changed));
+  CHECK(changed[0] == kCentre);
+  CHECK(b.mesh.valence(kCentre) == 5);
+  CHECK(check_corner_mesh(b.mesh).empty());
+  const MeshAngles after = test::measure_angles(b.mesh, b.bounds.cos_max);
+  CHECK(after.bad < before.bad);
+  CHECK(after.min_angle >= before.min_angle);
+  CHECK(b.mesh.z[kCentre] == 0.0);  // on the input surface
+}
+
+TEST_CASE("valence flip: vertices it is not for are left bit-identical", "[cleanup]") {
+  SECTION("six triangles") {
+    Bench b(test::triangle_lattice(kRows, kCols));
+    const test::Snapshot before(b.mesh);
+    auto ctx = b.context();
+    CHECK_FALSE(raise_valence_by_flip(ctx, kCentre));
+    CHECK(before.same_as(b.mesh));
+  }
+  SECTION("a boundary vertex") {
+    Bench b(test::triangle_lattice(kRows, kCols));
+    const test::Snapshot before(b.mesh);
+    auto ctx = b.context();
+    CHECK_FALSE(raise_valence_by_flip(ctx, 0));  // a corner of the lattice
+    CHECK(before.same_as(b.mesh));
+  }
+}
+
+TEST_CASE("short-edge collapse: two almost coincident lattice vertices become one", "[cleanup]") {
+  FlatMesh f = test::triangle_lattice(kRows, kCols);
+  const int32_t w = kCentre + 1;  // the centre's right-hand neighbour
+  // w a hundredth of the edge from the centre: two slivers and obtuse
+  // triangles around them.
+  f.x[w] = f.x[kCentre] + 0.01;
+  f.y[w] = f.y[kCentre] + 0.002;
+  Bench b(f);
+  const MeshAngles before = test::measure_angles(b.mesh, b.bounds.cos_max);
+  REQUIRE(before.bad > 0);
+  REQUIRE(before.min_angle < 3);
+  const int32_t faces = b.mesh.live_faces(), vertices = b.mesh.live_vertices();
+  auto ctx = b.context();
+  const int32_t v = collapse_short_edge(ctx, kCentre, w);
+  REQUIRE(v >= 0);
+  CHECK(check_corner_mesh(b.mesh).empty());
+  CHECK(b.mesh.live_faces() == faces - 2);  // the two slivers
+  CHECK(b.mesh.live_vertices() == vertices - 1);
+  // The merged vertex has eight neighbours, so the lattice's obtuse
+  // triangles stay as many; the slivers' thin angles are gone.
+  const MeshAngles after = test::measure_angles(b.mesh, b.bounds.cos_max);
+  CHECK(after.bad <= before.bad);
+  CHECK(after.min_angle > 10 * before.min_angle);
+  CHECK(b.mesh.z[v] == 0.0);
+}
+
+TEST_CASE("short-edge collapse: an edge whose collapse would make things worse is refused", "[cleanup]") {
+  // In the regular lattice any collapse leaves a vertex with eight
+  // neighbours and angles far from 60 degrees: worse, never better.
+  Bench b(test::triangle_lattice(kRows, kCols));
+  const test::Snapshot before(b.mesh);
+  auto ctx = b.context();
+  CHECK(collapse_short_edge(ctx, kCentre, kCentre + 1) < 0);
+  CHECK(before.same_as(b.mesh));
+  // sliver_edge finds no sliver there either.
+  for (int32_t t = 0; t < b.mesh.face_slots(); ++t) CHECK(sliver_edge(b.mesh, t, 3.0)[0] < 0);
+}
+
+TEST_CASE("clean-up: every committed collapse and flip keeps the contract on a marching-cubes sphere",
+          "[cleanup][property]") {
+  Bench b(mc_sphere());
+  const MeshAngles start = test::measure_angles(b.mesh, b.bounds.cos_max);
+  b.bounds.min_angle = start.min_angle;  // the run's floor: the input's own minimum
+  b.bounds.finalize();
+  REQUIRE(start.bad > 0);
+  const double tolerance = 1e-12 * b.surface->bbox_diagonal();
+  auto ctx = b.context();
+  MeshAngles now = start;
+  auto check_after_commit = [&](const std::vector<int32_t>& moved) {
+    const MeshAngles after = test::measure_angles(b.mesh, b.bounds.cos_max);
+    CHECK(after.bad <= now.bad);
+    CHECK(after.min_angle >= now.min_angle);  // never down, for either move
+    now = after;
+    REQUIRE(check_corner_mesh(b.mesh).empty());
+    for (int32_t v : moved) CHECK(b.surface->closest_point(position(b.mesh, v)).distance <= tolerance);
+  };
+  int collapses = 0, flips = 0;
+  for (int32_t t = 0; t < b.mesh.face_slots(); ++t) {
+    const std::array<int32_t, 2> edge = sliver_edge(b.mesh, t, 3.0);
+    if (edge[0] < 0) continue;
+    const test::Snapshot snapshot(b.mesh);
+    const int32_t v = collapse_short_edge(ctx, edge[0], edge[1]);
+    if (v < 0) {
+      REQUIRE(snapshot.same_as(b.mesh));
+      continue;
+    }
+    ++collapses;
+    CHECK_FALSE(b.mesh.vertex_alive(edge[0] == v ? edge[1] : edge[0]));
+    check_after_commit({v});
+  }
+  for (int32_t v = 0; v < b.mesh.vertex_slots(); ++v) {
+    if (!b.mesh.vertex_alive(v)) continue;
+    const int32_t valence = b.mesh.valence(v);
+    const test::Snapshot snapshot(b.mesh);
+    std::array<int32_t, 4> changed{};
+    if (!raise_valence_by_flip(ctx, v, &changed)) {
+      REQUIRE(snapshot.same_as(b.mesh));
+      continue;
+    }
+    ++flips;
+    CHECK(valence <= 4);
+    CHECK(b.mesh.valence(v) == valence + 1);
+    check_after_commit({v});
+    // Only v may have moved.
+    for (int32_t u = 0; u < b.mesh.vertex_slots(); ++u)
+      if (u != v) CHECK((snapshot.x[u] == b.mesh.x[u] && snapshot.y[u] == b.mesh.y[u] && snapshot.z[u] == b.mesh.z[u]));
+  }
+  INFO(collapses << " collapses, " << flips << " flips");
+  CHECK(collapses > 0);
+  CHECK(flips > 0);
+  CHECK(now.bad < start.bad);
+  CHECK(now.min_angle > start.min_angle);  // the slivers went
+}
+
+TEST_CASE("engine: the first pass opens with the clean-up, reported once", "[cleanup][e2e]") {
+  const FlatMesh input = mc_sphere();
+  RemeshOptions options;
+  options.quiet = true;
+  std::vector<CleanupProgress> calls;
+  int64_t bad_before = 0;
+  bool smoothing_after = false;
+  {
+    Remesher remesher(input, options);
+    bad_before = remesher.tracked_bad();
+    remesher.on_cleanup = [&](const CleanupProgress& p) {
+      CHECK(p.obtuse == remesher.count_bad());  // the tracked set stays exact
+      CHECK_FALSE(smoothing_after);
+      calls.push_back(p);
+    };
+    remesher.on_smoothing = [&](const SmoothingProgress&) { smoothing_after = !calls.empty(); };
+    FixedSchedule schedule;
+    const RemeshReport report = remesher.run(schedule);
+    CHECK(report.out.obtuse == 0);
+    REQUIRE(calls.size() == 1);
+    const CleanupProgress& p = calls.front();
+    CHECK(p.collapsed > 0);
+    CHECK(p.collapsed <= p.slivers);
+    CHECK(p.flipped > 0);
+    CHECK(p.flipped <= p.rigid);
+    CHECK(p.obtuse < bad_before);
+    CHECK(smoothing_after);
+    CHECK(report.sliver_collapses == p.collapsed);
+    CHECK(report.rigid_flips == p.flipped);
+  }
+  SECTION("none with smoothing_sweeps = 0, nor with sliver_degrees = 0") {
+    options.smoothing_sweeps = 0;
+    Remesher remesher(input, options);
+    remesher.on_cleanup = [&](const CleanupProgress&) { FAIL("no clean-up expected"); };
+    FixedSchedule schedule;
+    const RemeshReport report = remesher.run(schedule);
+    CHECK(report.out.obtuse == 0);
+    CHECK(report.sliver_collapses == 0);
+    CHECK(report.rigid_flips == 0);
+
+    RemeshOptions no_collapse;
+    no_collapse.quiet = true;
+    no_collapse.sliver_degrees = 0;
+    Remesher flips_only(input, no_collapse);
+    FixedSchedule schedule2;
+    const RemeshReport r2 = flips_only.run(schedule2);
+    CHECK(r2.sliver_collapses == 0);
+    CHECK(r2.rigid_flips > 0);
+  }
+}
