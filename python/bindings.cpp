@@ -139,7 +139,7 @@ void call_python(const py::object& callback, bool& python_error, const MakeDict&
 
 py::tuple remesh(const py::handle& V, const py::handle& F, double max_angle, py::object min_angle, std::uint64_t seed,
                  int max_passes, double time_limit, int threads, int darts, const std::string& schedule,
-                 int relax_after, int failures_per_effort, int smoothing_sweeps, py::object progress,
+                 int relax_after, int failures_per_effort, int smoothing_sweeps, double sliver_degrees, py::object progress,
                  py::object within_pass) {
   const std::vector<double> v = vertices_from(V, "V");
   const std::vector<std::int32_t> f = faces_from(F, "F");
@@ -157,6 +157,7 @@ py::tuple remesh(const py::handle& V, const py::handle& F, double max_angle, py:
   options.relax_after = relax_after;
   options.failures_per_effort = failures_per_effort;
   options.smoothing_sweeps = smoothing_sweeps;
+  options.sliver_degrees = sliver_degrees;
 
   // Python callbacks run with the GIL; a Python error or a signal ends the
   // run at the next safe point and is raised once the engine returned.
@@ -217,7 +218,7 @@ PYBIND11_MODULE(_ninety, m) {
         py::arg("min_angle") = py::none(), py::arg("seed") = 1, py::arg("max_passes") = 100,
         py::arg("time_limit") = 300.0, py::arg("threads") = 0, py::arg("darts") = 12,
         py::arg("schedule") = "hybrid", py::arg("relax_after") = 0,
-        py::arg("failures_per_effort") = 2, py::arg("smoothing_sweeps") = 4, py::arg("progress") = py::none(), py::arg("within_pass") = py::none(),
+        py::arg("failures_per_effort") = 2, py::arg("smoothing_sweeps") = 4, py::arg("sliver_degrees") = 3.0, py::arg("progress") = py::none(), py::arg("within_pass") = py::none(),
         R"(Make a triangle mesh non-obtuse.
 
 V: (n, 3) float array of positions; F: (m, 3) integer array of 0-based vertex
@@ -233,7 +234,10 @@ the built-in learned per-patch policy), "fixed", "random" or "learned";
 relax_after: fruitless
 rounds before the partial-improvement mode; failures_per_effort: failed
 attempts that raise one triangle's effort a level (0: off); smoothing_sweeps:
-sweeps of centroid smoothing before the first pass's operator (0: none);
+sweeps of centroid smoothing before the first pass's operator (0: none, nor
+the clean-up before them); sliver_degrees: that clean-up collapses the short
+edge of each triangle next to an obtuse one whose smallest angle is below this
+(0..30, 0: none);
 progress: called after every
 operator pass with a dict (operator_pass, operator, obtuse_before,
 obtuse_after, attempts, successes); within_pass: called within every pass

@@ -49,6 +49,10 @@ def test_remesh_femur():
     assert set(report["operators"]) == {"relocation", "ejection", "injection", "attractor_ejection",
                                         "repeller_injection"}
     assert len(passes) == report["operator_passes"] and passes[0]["operator"] == "relocation"
+    # The clean-up's counts are reported, and sliver_degrees=0 turns the collapses off.
+    assert report["sliver_collapses"] >= 0 and report["rigid_flips"] >= 0 and report["smoothing_moves"] > 0
+    _, _, no_collapse = ninety.remesh(V, F, threads=1, sliver_degrees=0)
+    assert no_collapse["sliver_collapses"] == 0 and no_collapse["obtuse_out"] == 0
     # Within every pass: counts that never go down, and the pass's last report
     # has the operator and the counts the pass then reports.
     within, passes_w = [], []
@@ -93,6 +97,7 @@ def test_options_and_errors():
     raises(lambda: ninety.remesh(V, F, max_angle=45), ninety.Error, "option max_angle")
     raises(lambda: ninety.remesh(V, F, min_angle=-3), ninety.Error, "option min_angle")
     raises(lambda: ninety.remesh(V, F, schedule="nope"), ninety.Error, "unknown schedule 'nope'")
+    raises(lambda: ninety.remesh(V, F, sliver_degrees=31), ninety.Error, "option sliver_degrees")
     raises(lambda: ninety.remesh(V, F, 90), TypeError)  # options are keyword-only
     raises(lambda: ninety.stats(V[:, :2], F), ninety.Error, "n x 3")
     raises(lambda: ninety.stats(V, F.astype(float)), ninety.Error, "integers")

@@ -63,7 +63,10 @@ struct Options {
   std::string schedule = "hybrid";
   int relax_after = 0;       // fruitless rounds before the partial-improvement mode, >= 0
   int failures_per_effort = 2;  // failed attempts that raise one triangle's effort a level, >= 0 (0: off)
-  int smoothing_sweeps = 4;  // sweeps of centroid smoothing before the first pass's operator, >= 0 (0: none)
+  int smoothing_sweeps = 4;  // sweeps of centroid smoothing before the first pass's operator, >= 0 (0: none, nor the clean-up before them)
+  // The clean-up before those sweeps collapses the short edge of every triangle
+  // next to an obtuse one whose smallest angle is below this, 0..30 degrees (0: none).
+  double sliver_degrees = 3.0;
   // Optional: called after every operator pass, on the calling thread.
   std::function<void(const PassInfo&)> on_pass;
   // Optional: called within every pass after each batch of up to 2^18

@@ -105,6 +105,7 @@ RemeshOptions engine_options(const Options& o) {
   check_range("relax_after", o.relax_after, 0, 1000);
   check_range("failures_per_effort", o.failures_per_effort, 0, 1000000);
   check_range("smoothing_sweeps", o.smoothing_sweeps, 0, 1000);
+  check_range("sliver_degrees", o.sliver_degrees, 0.0, 30.0);
   if (o.schedule != "hybrid" && o.schedule != "fixed" && o.schedule != "random" && o.schedule != "learned")
     throw Error("option schedule: unknown schedule '" + o.schedule + "' (use hybrid, fixed, random or learned)");
   RemeshOptions r;
@@ -119,6 +120,7 @@ RemeshOptions engine_options(const Options& o) {
   r.stuck_rounds_before_relaxing = o.relax_after;
   r.failures_per_effort = o.failures_per_effort;
   r.smoothing_sweeps = o.smoothing_sweeps;
+  r.sliver_degrees = o.sliver_degrees;
   return r;
 }
 

@@ -11,6 +11,7 @@
 
 #include "engine/spatial_order.h"
 #include "kernels/random_stream.h"
+#include "kernels/short_edge_collapse.h"
 #include "mesh/slot_allocator.h"
 #include "mesh/spatial_reorder.h"
 
@@ -40,6 +41,28 @@ void smallest_cosines(const CornerMesh& mesh, const int32_t* faces, std::size_t 
   });
 }
 
+// Collapses the short edge of each thin triangle (smallest angle below
+// `degrees`) that shares a vertex with triangle t, where that makes things
+// better and nowhere worse (kernels/short_edge_collapse.h), one after the
+// other while t lives; true when any went.
+bool collapse_slivers_beside(OperatorContext& ctx, int32_t t, double degrees) {
+  CornerMesh& mesh = ctx.mesh;
+  std::vector<int32_t> corners, faces;
+  for (int k = 0; k < 3; ++k) {
+    mesh.corners_around(mesh.V[3 * t + k], corners);
+    for (int32_t c : corners) faces.push_back(CornerMesh::face_of(c));
+  }
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  bool any = false;
+  for (int32_t f : faces) {
+    if (!mesh.face_alive(t)) break;
+    const std::array<int32_t, 2> edge = sliver_edge(mesh, f, degrees);
+    if (edge[0] >= 0 && collapse_short_edge(ctx, edge[0], edge[1]) >= 0) any = true;
+  }
+  return any;
+}
+
 // One candidate's attempt: its operator, then the escapes its effort plan
 // allows, in order of cost. True when the triangle is no longer bad;
 // `shaken` when the last resort moved vertices (which may leave it bad).
@@ -66,6 +89,10 @@ bool attempt_with_escapes(OperatorContext& ctx, Operator op, const EffortPlan& p
   // from further away by two flips, then move jointly (reach: three rings,
   // as shaking two).
   if (plan.shake_rings >= 2 && mesh.face_alive(t) && valence_transfer(ctx, t, rng)) return true;
+  // Thin triangles beside it (nearly coincident vertices, short edges on a
+  // saddle) pin its vertices: coarsen there (reach: three rings).
+  if (plan.sliver_degrees > 0 && mesh.face_alive(t) && collapse_slivers_beside(ctx, t, plan.sliver_degrees))
+    return !still_bad();
   if (!mesh.face_alive(t)) return false;
   shaken = true;
   shake_neighbourhood(ctx, t, plan.shake_rings, rng);
@@ -325,6 +352,10 @@ EffortPlan Remesher::plan_for(int effort) const {
   // The longer a triangle resists, the wider the shaken neighbourhood.
   plan.shake_rings = effort >= options_.stuck_rounds_before_shaking + 3 ? 2 : 1;
   plan.wide = effort >= 1;
+  // The clean-up's collapse as a last resort, on wider triangles than the
+  // clean-up's slivers: 15 degrees, where 6 left the 27 generated meshes'
+  // survivors as they were (2 of 216 runs; 1 with 15). Off with the clean-up's.
+  plan.sliver_degrees = plan.shake_rings >= 2 && options_.sliver_degrees > 0 ? kResistingSliverDegrees : 0.0;
   // The attractor and repeller pull a whole ring for every void they try,
   // so their wider voids (three times as many) wait one level more.
   plan.wide_pulls = effort >= 2;

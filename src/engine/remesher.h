@@ -62,12 +62,19 @@ QualitySummary summarize(const CornerMesh& mesh, double max_angle);
 std::vector<int32_t> bad_face_slots(const CornerMesh& mesh, double max_angle);
 
 // What an attempt may do at a given effort (see Remesher::plan_for).
+// The escape's threshold (EffortPlan::sliver_degrees) for triangles that resist.
+constexpr double kResistingSliverDegrees = 15.0;
+
 struct EffortPlan {
   SamplerOptions sampler;
   AngleBounds bounds;
   bool flip = false, relax = false, shake = false, wide = false;
   bool wide_pulls = false;  // wide voids, and dart-thrown pulls, for the attractor and repeller
   int shake_rings = 1;
+  // Collapse the short edges of thin triangles beside it whose smallest
+  // angle is below this (0: not); reach three rings, so only with
+  // shake_rings >= 2.
+  double sliver_degrees = 0;
   // Whether `op` uses wide voids at this level (the pulls have their own).
   bool wide_for(Operator op) const {
     return op == Operator::AttractorEjection || op == Operator::RepellerInjection ? wide_pulls : wide;
