@@ -1,5 +1,5 @@
-// The short-edge collapse: the other half of the centroid smoothing's
-// clean-up. Marching cubes puts two vertices almost on top of each other
+// The short-edge collapse: one half of the topological clean-up before the
+// centroid smoothing (engine/rigid_cleanup.cpp). Marching cubes puts two vertices almost on top of each other
 // wherever the surface passes near a grid corner; the edge between them
 // is the short side of two slivers whose other two angles are both within
 // a degree or two of 90. Such a pair is rigid: any move of either vertex
@@ -17,6 +17,7 @@
 // better), above the angle floor and within the fold and crease bounds.
 // The two slivers go with it, so the smallest angle usually rises.
 #pragma once
+#include <array>
 #include <cstdint>
 
 #include "kernels/operator.h"

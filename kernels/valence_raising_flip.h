@@ -1,4 +1,5 @@
-// The valence-raising flip: the topological half of the centroid smoothing.
+// The valence-raising flip: the other half of the topological clean-up
+// before the centroid smoothing (engine/rigid_cleanup.cpp).
 // On a nearly flat part of a surface the apex angles of an interior vertex
 // sum to almost 360 degrees, so a vertex with four triangles has an angle
 // of at least 90 degrees unless all four are exactly right, and one with

@@ -61,10 +61,10 @@ QualitySummary summarize(const CornerMesh& mesh, double max_angle);
 // The slots of the live triangles with an angle above max_angle, in order.
 std::vector<int32_t> bad_face_slots(const CornerMesh& mesh, double max_angle);
 
-// What an attempt may do at a given effort (see Remesher::plan_for).
 // The escape's threshold (EffortPlan::sliver_degrees) for triangles that resist.
 constexpr double kResistingSliverDegrees = 15.0;
 
+// What an attempt may do at a given effort (see Remesher::plan_for).
 struct EffortPlan {
   SamplerOptions sampler;
   AngleBounds bounds;
