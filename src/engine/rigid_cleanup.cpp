@@ -30,6 +30,10 @@ std::vector<int32_t> select_slots(int32_t n, const Keep& keep) {
   return out;
 }
 
+// A time limit or an interrupt is honoured every this many candidates: on
+// the 20M sphere each step takes seconds.
+constexpr std::size_t kStopCheckEvery = 4096;
+
 }  // namespace
 
 int64_t Remesher::collapse_slivers(const std::vector<uint8_t>& on_bad, std::vector<int32_t>& changed, int64_t& tried) {
@@ -46,7 +50,9 @@ int64_t Remesher::collapse_slivers(const std::vector<uint8_t>& on_bad, std::vect
                       false, 0, nullptr};
   std::vector<int32_t> corners;
   int64_t collapsed = 0;
-  for (int32_t t : slivers) {
+  for (std::size_t i = 0; i < slivers.size(); ++i) {
+    if (i % kStopCheckEvery == 0 && (out_of_time() || (should_stop && should_stop()))) break;
+    const int32_t t = slivers[i];
     // An earlier collapse may have removed or changed this one.
     const std::array<int32_t, 2> edge = sliver_edge(mesh_, t, degrees);
     if (edge[0] < 0) continue;
@@ -71,7 +77,9 @@ int64_t Remesher::flip_rigid_vertices(const std::vector<uint8_t>& on_bad, std::v
                       false, 0, nullptr};
   std::array<int32_t, 4> quad{};
   int64_t flipped = 0;
-  for (int32_t v : candidates) {
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    if (i % kStopCheckEvery == 0 && (out_of_time() || (should_stop && should_stop()))) break;
+    const int32_t v = candidates[i];
     if (mesh_.valence(v, 5) > 4) continue;
     ++tried;
     if (!raise_valence_by_flip(ctx, v, &quad)) continue;
