@@ -2,18 +2,25 @@
 #include "kernels/valence_raising_flip.h"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include "kernels/centroid_smoothing.h"
 #include "kernels/edge_flip.h"
 
 namespace ninety {
 
+int32_t rigid_valence(const AngleBounds& bounds) {
+  // A hair above the exact ratio, so that 360 / 90 is 4 whatever the rounding.
+  return static_cast<int32_t>(std::floor(360.0 / bounds.max_angle + 1e-9));
+}
+
 bool raise_valence_by_flip(OperatorContext& ctx, int32_t v, std::array<int32_t, 4>* changed) {
   CornerMesh& mesh = ctx.mesh;
   if (mesh.is_boundary_vertex(v)) return false;
   thread_local std::vector<int32_t> corners;
   mesh.corners_around(v, corners);
-  if (corners.size() > 4) return false;
+  if (static_cast<int32_t>(corners.size()) > rigid_valence(ctx.bounds)) return false;
   thread_local VoidRegion region;
   if (!build_star_void(mesh, v, region) || region.interior.size() != 1) return false;
   const double cos_max = ctx.bounds.cos_max;
@@ -24,7 +31,8 @@ bool raise_valence_by_flip(OperatorContext& ctx, int32_t v, std::array<int32_t, 
   struct Candidate {
     int32_t corner, least_valence;
   };
-  std::array<Candidate, 4> order{};
+  thread_local std::vector<Candidate> order;
+  order.assign(corners.size(), Candidate{});
   std::size_t count = 0;
   for (int32_t k : corners) {
     if (mesh.O[k] < 0) continue;

@@ -25,8 +25,13 @@
 
 namespace ninety {
 
-// Applies the move to interior vertex v with at most four triangles (any
-// other vertex is left alone); true when the mesh changed. `changed` gets
+// The most triangles a rigid interior vertex has under `bounds`: its apex
+// angles, summing to about 360 degrees, cannot all be within the bound
+// (except exactly at it) with this many or fewer. 4 at 90 degrees, 5 below 72.
+int32_t rigid_valence(const AngleBounds& bounds);
+
+// Applies the move to interior vertex v with at most rigid_valence
+// triangles (any other vertex is left alone); true when the mesh changed. `changed` gets
 // v, the flipped edge's endpoints and v's new neighbour. Reads and writes
 // within two edges of v.
 bool raise_valence_by_flip(OperatorContext& ctx, int32_t v, std::array<int32_t, 4>* changed = nullptr);

@@ -74,6 +74,23 @@ TEST_CASE("valence flip: a lattice vertex left with four triangles gets a fifth 
   CHECK(b.mesh.z[kCentre] == 0.0);  // on the input surface
 }
 
+TEST_CASE("valence flip: which vertices are rigid depends on the angle bound", "[cleanup]") {
+  // Apex angles summing to 360 degrees fit under the bound only with more
+  // than 360 / bound of them (exactly at it only when all are equal).
+  auto rigid_at = [](double max_angle) {
+    AngleBounds bounds;
+    bounds.max_angle = max_angle;
+    bounds.finalize();
+    return rigid_valence(bounds);
+  };
+  CHECK(rigid_at(90) == 4);
+  CHECK(rigid_at(80) == 4);
+  CHECK(rigid_at(72) == 5);
+  CHECK(rigid_at(70) == 5);
+  CHECK(rigid_at(60) == 6);
+  CHECK(rigid_at(120) == 3);
+}
+
 TEST_CASE("valence flip: vertices it is not for are left bit-identical", "[cleanup]") {
   SECTION("six triangles") {
     Bench b(test::triangle_lattice(kRows, kCols));

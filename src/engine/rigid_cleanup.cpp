@@ -68,10 +68,11 @@ int64_t Remesher::collapse_slivers(const std::vector<uint8_t>& on_bad, std::vect
 }
 
 int64_t Remesher::flip_rigid_vertices(const std::vector<uint8_t>& on_bad, std::vector<int32_t>& changed, int64_t& tried) {
-  // Five triangles as well: a flip before it comes may take one from it.
+  // One triangle more as well: a flip before it comes may take one from it.
+  const int32_t rigid = rigid_valence(bounds_);
   const std::vector<int32_t> candidates = select_slots(mesh_.vertex_slots(), [&](int32_t v) {
     return on_bad[static_cast<std::size_t>(v)] && mesh_.vertex_alive(v) && !mesh_.is_boundary_vertex(v) &&
-           mesh_.valence(v, 6) <= 5;
+           mesh_.valence(v, rigid + 2) <= rigid + 1;
   });
   OperatorContext ctx{mesh_, *surface_, boundary_, bounds_, options_.sampler, AcceptMode::NonWorsening,
                       false, 0, nullptr};
@@ -80,7 +81,7 @@ int64_t Remesher::flip_rigid_vertices(const std::vector<uint8_t>& on_bad, std::v
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     if (i % kStopCheckEvery == 0 && (out_of_time() || (should_stop && should_stop()))) break;
     const int32_t v = candidates[i];
-    if (mesh_.valence(v, 5) > 4) continue;
+    if (mesh_.valence(v, rigid + 1) > rigid) continue;
     ++tried;
     if (!raise_valence_by_flip(ctx, v, &quad)) continue;
     ++flipped;
