@@ -1,7 +1,8 @@
 // The topological clean-up before the centroid smoothing (see
 // Remesher::collapse_slivers and Remesher::flip_rigid_vertices). No vertex
 // move fixes the triangles of a vertex with four neighbours on a flat part
-// of the surface, nor those beside two almost coincident vertices: both
+// of the surface (at a 90-degree bound; rigid_valence in general), nor
+// those beside two almost coincident vertices: both
 // need a change of topology, and marching-cubes meshes are full of both.
 // The steps are serial (each changes the topology a neighbour's step
 // reads), but find their few candidates in parallel; on the 1M sphere
