@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kernels/steps_toward.h"
+
 namespace ninety {
 
 namespace {
@@ -125,19 +127,17 @@ bool smooth_from(OperatorContext& ctx, int32_t v, const VoidRegion& region, cons
   if (may_stay && star_improves_at(ring.data(), region.edges(), region.closed, here, before, ctx.bounds) &&
       fan.keeps_orientation(here))
     return true;
+  // Better, no worse, above the angle floor (with its margin), and facing right.
+  auto acceptable = [&](const SurfaceIndex::Closest& c) {
+    return std::isfinite(c.distance) &&
+           star_improves_at(ring.data(), region.edges(), region.closed, c.point, before, ctx.bounds) &&
+           fan.keeps_orientation(c.point);
+  };
   for (const Vec3 target : {fan.center(), star_area_centroid(ring.data(), region.edges(), here)}) {
-    const Vec3 toward = target - here;
-    for (double step : {1.0, 0.5, 0.25, 0.125}) {
-      // v lies on the surface, step * |toward| from the point asked about.
-      const SurfaceIndex::Closest closest = ctx.surface.closest_point(here + step * toward, step * norm(toward));
-      if (!std::isfinite(closest.distance)) continue;
-      const Vec3 q = closest.point;
-      // Better, no worse, above the angle floor (with its margin), and facing right.
-      if (!star_improves_at(ring.data(), region.edges(), region.closed, q, before, ctx.bounds)) continue;
-      if (!fan.keeps_orientation(q)) continue;
-      mesh.x[v] = q.x;
-      mesh.y[v] = q.y;
-      mesh.z[v] = q.z;
+    if (const std::optional<Vec3> q = farthest_step_toward(ctx.surface, here, target, acceptable)) {
+      mesh.x[v] = q->x;
+      mesh.y[v] = q->y;
+      mesh.z[v] = q->z;
       return true;
     }
   }

@@ -14,6 +14,7 @@
 #include "kernels/hopeless_star_memo.h"
 #include "kernels/operator.h"
 #include "kernels/recent_answers.h"
+#include "kernels/steps_toward.h"
 #include "kernels/surface_domain.h"
 
 namespace ninety {
@@ -195,20 +196,17 @@ bool pull_vertex(OperatorContext& ctx, int32_t v, Vec3 target, const Preference&
   thread_local VoidRegion region;  // scratch, as in relocate_vertex
   if (!interior_star_void(mesh, v, region)) return false;
   FanConstraints fan(mesh, region, ctx.bounds, AcceptMode::NonWorsening);
-  const Vec3 from = position(mesh, v);
-  // The farthest of a few steps toward the target, each projected on the
-  // input surface, that makes nothing worse.
-  for (double step : {1.0, 0.5, 0.25, 0.125}) {
-    // v itself lies on the surface, step * |target - from| away.
-    const Vec3 q = ctx.surface.closest_point(from + step * (target - from), step * norm(target - from)).point;
-    ++ctx.darts;
-    if (!std::isfinite(score_with_preference(fan, preference, q))) continue;
-    mesh.x[v] = q.x;
-    mesh.y[v] = q.y;
-    mesh.z[v] = q.z;
-    return true;
-  }
-  return false;
+  // The farthest step toward the target that makes nothing worse.
+  const std::optional<Vec3> q =
+      farthest_step_toward(ctx.surface, position(mesh, v), target, [&](const SurfaceIndex::Closest& c) {
+        ++ctx.darts;
+        return std::isfinite(score_with_preference(fan, preference, c.point));
+      });
+  if (!q) return false;
+  mesh.x[v] = q->x;
+  mesh.y[v] = q->y;
+  mesh.z[v] = q->z;
+  return true;
 }
 
 }  // namespace ninety

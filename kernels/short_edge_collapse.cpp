@@ -1,9 +1,12 @@
 // The short-edge collapse (see short_edge_collapse.h).
 #include "kernels/short_edge_collapse.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "kernels/centroid_smoothing.h"
+#include "kernels/steps_toward.h"
 
 namespace ninety {
 
@@ -49,12 +52,37 @@ int32_t collapse_short_edge(OperatorContext& ctx, int32_t u, int32_t w) {
   if (!std::isfinite(middle.distance)) return -1;
   const Vec3 mid = middle.point;
   if (acceptable(mid)) return commit(mid);
-  const Vec3 toward = fan.center() - mid;
-  for (double step : {1.0, 0.5, 0.25, 0.125}) {
-    const SurfaceIndex::Closest closest = ctx.surface.closest_point(mid + step * toward, step * norm(toward));
-    if (std::isfinite(closest.distance) && acceptable(closest.point)) return commit(closest.point);
+  const std::optional<Vec3> q = farthest_step_toward(ctx.surface, mid, fan.center(), [&](const SurfaceIndex::Closest& c) {
+    return std::isfinite(c.distance) && acceptable(c.point);
+  });
+  return q ? commit(*q) : -1;
+}
+
+bool collapse_slivers_beside(OperatorContext& ctx, int32_t t, double degrees) {
+  CornerMesh& mesh = ctx.mesh;
+  std::vector<int32_t> corners, faces;
+  for (int k = 0; k < 3; ++k) {
+    mesh.corners_around(mesh.V[3 * t + k], corners);
+    for (int32_t c : corners) faces.push_back(CornerMesh::face_of(c));
   }
-  return -1;
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  const int32_t a = mesh.V[3 * t], b = mesh.V[3 * t + 1], c = mesh.V[3 * t + 2];
+  bool any = false;
+  for (int32_t f : faces) {
+    // While t lives its vertices are the same; a slot a collapse has
+    // reused may hold a triangle further away, beyond the patch's reach.
+    if (!mesh.face_alive(t)) break;
+    bool beside = false;
+    for (int k = 0; k < 3; ++k) {
+      const int32_t x = mesh.V[3 * f + k];
+      beside |= x == a || x == b || x == c;
+    }
+    if (!beside) continue;
+    const std::array<int32_t, 2> edge = sliver_edge(mesh, f, degrees);
+    if (edge[0] >= 0 && collapse_short_edge(ctx, edge[0], edge[1]) >= 0) any = true;
+  }
+  return any;
 }
 
 }  // namespace ninety

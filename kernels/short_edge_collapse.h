@@ -30,6 +30,13 @@ namespace ninety {
 // two edges of u and w.
 int32_t collapse_short_edge(OperatorContext& ctx, int32_t u, int32_t w);
 
+// Collapses, as above, the edge across the smallest angle of each triangle
+// that shares a vertex with triangle t and whose smallest angle is below
+// `degrees`, one after the other while t lives; true when any went. The
+// escape for a triangle that resists: reads and writes within three edges
+// of t's vertices.
+bool collapse_slivers_beside(OperatorContext& ctx, int32_t t, double degrees);
+
 // The edge across the smallest angle of triangle t when that angle is
 // below `sliver_degrees` and both ends are interior vertices, as
 // {u, w}; {-1, -1} otherwise.

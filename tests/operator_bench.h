@@ -61,4 +61,13 @@ inline MeshAngles measure_angles(const CornerMesh& m, double cos_max) {
   return a;
 }
 
+// The bench's angle floor set to its mesh's own minimum angle, as a run
+// with the default options has it; returns the angles it started from.
+inline MeshAngles floor_at_input_minimum(OperatorBench& b) {
+  const MeshAngles start = measure_angles(b.mesh, b.bounds.cos_max);
+  b.bounds.min_angle = start.min_angle;
+  b.bounds.finalize();
+  return start;
+}
+
 }  // namespace ninety::test

@@ -96,9 +96,7 @@ TEST_CASE("smoothing: a move that would lower the star's smallest angle is refus
 TEST_CASE("smoothing: every committed move keeps the contract on a marching-cubes sphere", "[smoothing][property]") {
   const FlatMesh input = mc_sphere();
   Bench b(input);
-  const MeshAngles start = test::measure_angles(b.mesh, b.bounds.cos_max);
-  b.bounds.min_angle = start.min_angle;  // the run's floor: the input's own minimum
-  b.bounds.finalize();
+  const MeshAngles start = test::floor_at_input_minimum(b);
   REQUIRE(start.bad > 0);
   const double tolerance = 1e-12 * b.surface->bbox_diagonal();
   auto ctx = b.context();

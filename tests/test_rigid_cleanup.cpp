@@ -149,9 +149,7 @@ TEST_CASE("short-edge collapse: an edge whose collapse would make things worse i
 TEST_CASE("clean-up: every committed collapse and flip keeps the contract on a marching-cubes sphere",
           "[cleanup][property]") {
   Bench b(mc_sphere());
-  const MeshAngles start = test::measure_angles(b.mesh, b.bounds.cos_max);
-  b.bounds.min_angle = start.min_angle;  // the run's floor: the input's own minimum
-  b.bounds.finalize();
+  const MeshAngles start = test::floor_at_input_minimum(b);
   REQUIRE(start.bad > 0);
   const double tolerance = 1e-12 * b.surface->bbox_diagonal();
   auto ctx = b.context();

@@ -41,37 +41,6 @@ void smallest_cosines(const CornerMesh& mesh, const int32_t* faces, std::size_t 
   });
 }
 
-// Collapses the short edge of each thin triangle (smallest angle below
-// `degrees`) that shares a vertex with triangle t, where that makes things
-// better and nowhere worse (kernels/short_edge_collapse.h), one after the
-// other while t lives; true when any went.
-bool collapse_slivers_beside(OperatorContext& ctx, int32_t t, double degrees) {
-  CornerMesh& mesh = ctx.mesh;
-  std::vector<int32_t> corners, faces;
-  for (int k = 0; k < 3; ++k) {
-    mesh.corners_around(mesh.V[3 * t + k], corners);
-    for (int32_t c : corners) faces.push_back(CornerMesh::face_of(c));
-  }
-  std::sort(faces.begin(), faces.end());
-  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
-  const int32_t a = mesh.V[3 * t], b = mesh.V[3 * t + 1], c = mesh.V[3 * t + 2];
-  bool any = false;
-  for (int32_t f : faces) {
-    // While t lives its vertices are the same; a slot a collapse has
-    // reused may hold a triangle further away, beyond the patch's reach.
-    if (!mesh.face_alive(t)) break;
-    bool beside = false;
-    for (int k = 0; k < 3; ++k) {
-      const int32_t x = mesh.V[3 * f + k];
-      beside |= x == a || x == b || x == c;
-    }
-    if (!beside) continue;
-    const std::array<int32_t, 2> edge = sliver_edge(mesh, f, degrees);
-    if (edge[0] >= 0 && collapse_short_edge(ctx, edge[0], edge[1]) >= 0) any = true;
-  }
-  return any;
-}
-
 // One candidate's attempt: its operator, then the escapes its effort plan
 // allows, in order of cost. True when the triangle is no longer bad;
 // `shaken` when the last resort moved vertices (which may leave it bad).

@@ -32,7 +32,7 @@ void Remesher::smooth_bad_neighbourhoods() {
     mark_touched(changed.data(), changed.data() + changed.size());
     changed.clear();
     refresh_bad_faces();
-    on_bad.assign(static_cast<std::size_t>(mesh_.vertex_slots()), 0);
+    on_bad.resize(static_cast<std::size_t>(mesh_.vertex_slots()));
     mark_vertices_of_bad_faces();
   };
   cleanup.collapsed = collapse_slivers(on_bad, changed, cleanup.slivers);
