@@ -4,19 +4,25 @@
 // "madvise": only memory that asks for them gets them. A million-triangle
 // run allocates a few hundred megabytes in arrays of megabytes each (the
 // file's bytes, positions, corner tables, the surface index), and on a
-// virtual machine every first touch of a 4 KiB page is a costly fault: a
-// 25 MB binary PLY took 0.10 s to read into memory and 0.08 s to decode
-// into fresh arrays, 0.008 s and 0.04-0.07 s with huge pages, and a 1M-triangle
-// run ends about 10% sooner with byte-identical output. So the program's
-// operator new asks for huge pages on the 2 MiB-aligned part of every
-// allocation of 4 MiB or more; smaller ones are left as they are (a huge
-// page for them would only waste memory). The cost is resident memory
-// rounded up to whole huge pages, a few percent.
+// virtual machine every first touch of a 4 KiB page is a costly fault
+// (several microseconds: 30 ms to scatter three fresh 4 MB coordinate arrays
+// of kiss 1M). So the program's operator new places every allocation of
+// 2 MiB or more on a 2 MiB boundary and asks for huge pages on its whole
+// 2 MiB-aligned part; smaller ones are left as they are (a huge page for
+// them would only waste memory). Without the alignment, glibc's mapping
+// starts anywhere in a huge page and the first and last partial huge pages
+// of every block stay small: a 4 MB array got one huge page instead of two.
+// Measured on kiss 1M: a 25 MB binary PLY read in 0.04 s instead of 0.06 s,
+// the whole run 1.30 s instead of 1.43 s on two threads, with byte-identical
+// output and a lower peak (250 MB instead of 253 MB: fewer half-used 4 KiB
+// tails). The cost is the unused part of a touched huge page, under 2 MiB
+// per block.
 //
 // Only the command-line program does this (a library must not replace its
 // host's operator new); glibc's own switch, GLIBC_TUNABLES=
-// glibc.malloc.hugetlb=1, has the same effect on every allocation. The
-// nothrow forms need no replacement: libstdc++'s call these.
+// glibc.malloc.hugetlb=1, asks for huge pages on every allocation, but
+// without the alignment. The nothrow forms need no replacement: libstdc++'s
+// call these.
 //
 // The program also fixes glibc's mmap threshold at 1 MiB. By default it
 // moves: each time a mapped block is freed, blocks up to that size come from
@@ -56,7 +62,7 @@ const bool kMmapThresholdFixed = ::mallopt(M_MMAP_THRESHOLD, 1 << 20) == 1;
 #endif
 
 constexpr std::size_t kHugePage = std::size_t(2) << 20;
-constexpr std::size_t kLargeAllocation = std::size_t(4) << 20;
+constexpr std::size_t kLargeAllocation = kHugePage;
 
 void advise_huge_pages(void* block, std::size_t size) {
   const auto begin = reinterpret_cast<std::uintptr_t>(block);
@@ -70,8 +76,14 @@ void advise_huge_pages(void* block, std::size_t size) {
 
 void* operator new(std::size_t size) {
   for (;;) {
-    if (void* block = std::malloc(size == 0 ? 1 : size)) {
-      if (size >= kLargeAllocation) advise_huge_pages(block, size);
+    void* block = nullptr;
+    if (size >= kLargeAllocation) {
+      // free() takes a posix_memalign block as any other.
+      if (::posix_memalign(&block, kHugePage, size) == 0) {
+        advise_huge_pages(block, size);
+        return block;
+      }
+    } else if ((block = std::malloc(size == 0 ? 1 : size))) {
       return block;
     }
     // As the standard operator new: the new-handler may free memory, else bad_alloc.
