@@ -5,18 +5,19 @@
 // run allocates a few hundred megabytes in arrays of megabytes each (the
 // file's bytes, positions, corner tables, the surface index), and on a
 // virtual machine every first touch of a 4 KiB page is a costly fault
-// (several microseconds: 30 ms to scatter three fresh 4 MB coordinate arrays
-// of kiss 1M). So the program's operator new places every allocation of
-// 2 MiB or more on a 2 MiB boundary and asks for huge pages on its whole
-// 2 MiB-aligned part; smaller ones are left as they are (a huge page for
-// them would only waste memory). Without the alignment, glibc's mapping
-// starts anywhere in a huge page and the first and last partial huge pages
-// of every block stay small: a 4 MB array got one huge page instead of two.
-// Measured on kiss 1M: a 25 MB binary PLY read in 0.04 s instead of 0.06 s,
-// the whole run 1.30 s instead of 1.43 s on two threads, with byte-identical
-// output and a lower peak (250 MB instead of 253 MB: fewer half-used 4 KiB
-// tails). The cost is the unused part of a touched huge page, under 2 MiB
-// per block.
+// (8.5 microseconds here, against 0.12 ms for a whole 2 MiB huge page: a
+// 37th of the cost per byte). So the program's operator new gives every
+// allocation of 1 MiB or more (those glibc maps anyway, see below) whole
+// huge pages: the block starts on a 2 MiB boundary, is rounded up to whole
+// huge pages, and asks for huge pages on all of it. Asking only for the
+// 2 MiB-aligned part of an ordinary block, as before, left a block's first
+// and last partial huge pages small (a 4 MB coordinate array got one huge
+// page of two) and blocks under 4 MiB without any; kiss 1M then took
+// 32,700 faults and 1.29 s on two threads, and now 7,700 and 1.08 s, with
+// byte-identical output. The cost is the unused end of a block's last huge
+// page, under 2 MiB per live block: kiss 1M's peak went from 250 MB to 254
+// MB, the 1M sphere's from 253 MB to 265 MB. Smaller blocks are left as
+// they are (a huge page for them would only waste memory).
 //
 // Only the command-line program does this (a library must not replace its
 // host's operator new); glibc's own switch, GLIBC_TUNABLES=
@@ -56,20 +57,21 @@
 #ifndef NINETY_SANITIZED_ALLOCATOR
 namespace {
 
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
+// glibc maps blocks from this size on (fixed below); these get huge pages.
+constexpr std::size_t kLargeAllocation = std::size_t(1) << 20;
+
 #if defined(__GLIBC__)
 // Before main, so every allocation of the run is under the fixed threshold.
-const bool kMmapThresholdFixed = ::mallopt(M_MMAP_THRESHOLD, 1 << 20) == 1;
+const bool kMmapThresholdFixed = ::mallopt(M_MMAP_THRESHOLD, static_cast<int>(kLargeAllocation)) == 1;
 #endif
 
-constexpr std::size_t kHugePage = std::size_t(2) << 20;
-constexpr std::size_t kLargeAllocation = kHugePage;
+std::size_t whole_huge_pages(std::size_t size) { return (size + kHugePage - 1) & ~(kHugePage - 1); }
 
+// block is on a huge-page boundary and whole_huge_pages(size) long.
 void advise_huge_pages(void* block, std::size_t size) {
-  const auto begin = reinterpret_cast<std::uintptr_t>(block);
-  const std::uintptr_t first = (begin + kHugePage - 1) & ~(kHugePage - 1);
-  const std::uintptr_t last = (begin + size) & ~(kHugePage - 1);
   // A refusal (no THP in this kernel) leaves ordinary pages: nothing to do.
-  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+  ::madvise(block, whole_huge_pages(size), MADV_HUGEPAGE);
 }
 
 }  // namespace
@@ -77,9 +79,9 @@ void advise_huge_pages(void* block, std::size_t size) {
 void* operator new(std::size_t size) {
   for (;;) {
     void* block = nullptr;
-    if (size >= kLargeAllocation) {
+    if (size >= kLargeAllocation && size <= SIZE_MAX - kHugePage) {
       // free() takes a posix_memalign block as any other.
-      if (::posix_memalign(&block, kHugePage, size) == 0) {
+      if (::posix_memalign(&block, kHugePage, whole_huge_pages(size)) == 0) {
         advise_huge_pages(block, size);
         return block;
       }
