@@ -142,6 +142,12 @@ SurfaceIndex::SurfaceIndex(const FlatMesh& input, BoundaryLater) : embree_(new E
   rtcSetGeometryBuildQuality(geom, RTC_BUILD_QUALITY_LOW);
   auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                          3 * sizeof(float), nv));
+  // Null when Embree could not allocate it (its error says why).
+  if (!vb) {
+    rtcReleaseGeometry(geom);
+    throw_on_error(dev, "allocating the vertex buffer");
+    throw std::runtime_error("Embree failed: allocating the vertex buffer");
+  }
   for (std::size_t i = 0; i < 3 * nv; ++i) vb[i] = static_cast<float>(xyz_[i]);
   // The triangle records are the index buffer (corners first, by stride).
   rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, triangles_.data(), 0,
