@@ -45,7 +45,10 @@ void interrupt_and_check(int signal_number) {
   const std::string in = (dir / "in.ply").string(), out = (dir / "out.ply").string(),
                     report = (dir / "report.json").string();
   REQUIRE(run(std::string(NINETY_CLI_PATH) + " gen sphere --size 200000 -o " + in + " > /dev/null") == 0);
-  const pid_t pid = spawn({"remesh", in, "-o", out, "--report", report, "--quiet", "--threads", "1"});
+  // An 80-degree bound: a run on a marching-cubes sphere takes minutes at
+  // that bound, so the signal always comes in the middle of it (at 90
+  // degrees the run had become fast enough to end before the signal).
+  const pid_t pid = spawn({"remesh", in, "-o", out, "--report", report, "--quiet", "--threads", "1", "--max-angle", "80"});
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   REQUIRE(kill(pid, signal_number) == 0);
   int status = 0;
@@ -58,7 +61,9 @@ void interrupt_and_check(int signal_number) {
   CHECK(j["obtuse_out"].get<int64_t>() <= j["obtuse_in"].get<int64_t>());
   // What was written keeps the contract but for the obtuse triangles left.
   const FlatMesh input = read_mesh(in), written = read_mesh(out);
-  const ContractCheck c = check_contract(input, written);
+  ContractBounds bounds;
+  bounds.max_angle = 80;
+  const ContractCheck c = check_contract(input, written, bounds);
   CHECK(c.below_min == 0);
   CHECK(c.max_distance <= 1e-6);
   CHECK(c.above_max == j["obtuse_out"].get<int64_t>());
