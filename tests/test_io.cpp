@@ -110,6 +110,73 @@ TEST_CASE("io: round trip is bit exact for every format", "[io]") {
   }
 }
 
+// A strip of n quads (2n triangles, 2n + 2 vertices) with coordinates that
+// use every digit of a double: large enough that the binary PLY reader and
+// every writer cut it into many blocks handled side by side.
+FlatMesh long_strip(int n) {
+  FlatMesh m;
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> jitter(-1e-3, 1e-3);
+  for (int i = 0; i <= n; ++i)
+    for (int row = 0; row < 2; ++row) m.add_vertex(i + jitter(random), row + jitter(random), jitter(random) / 3.0);
+  for (int i = 0; i < n; ++i) {
+    m.add_face(2 * i, 2 * i + 2, 2 * i + 1);
+    m.add_face(2 * i + 1, 2 * i + 2, 2 * i + 3);
+  }
+  return m;
+}
+
+TEST_CASE("io: a mesh of many blocks round-trips bit exact, in order, in every format", "[io]") {
+  TempDir dir;
+  const FlatMesh mesh = long_strip(150000);  // 300,002 vertices, 300,000 faces
+  for (const char* name : {"m.obj", "m.off", "m.ply"}) {
+    SECTION(name) {
+      const std::string path = dir.file(name);
+      write_mesh(path, mesh);
+      const FlatMesh back = read_mesh(path);
+      CHECK(same_bits(back.x, mesh.x));
+      CHECK(same_bits(back.y, mesh.y));
+      CHECK(same_bits(back.z, mesh.z));
+      CHECK(back.faces == mesh.faces);
+    }
+  }
+}
+
+TEST_CASE("io: a bad record deep in a large binary PLY is found and reported", "[io]") {
+  // The fast loop decodes blocks side by side; a record it cannot take in a
+  // late block must hand the whole file to the general reader, which names it.
+  TempDir dir;
+  const FlatMesh mesh = long_strip(100000);
+  const std::string path = dir.file("m.ply");
+  write_mesh(path, mesh);
+  std::ifstream in(path, std::ios::binary);
+  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t body = good.find("end_header\n") + std::string("end_header\n").size();
+  const std::size_t nv = mesh.num_vertices();
+  SECTION("a NaN coordinate") {
+    std::string data = good;
+    const std::size_t bad_vertex = nv - 5;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    std::memcpy(&data[body + 24 * bad_vertex + 8], &nan, 8);
+    CHECK_THAT(error_of([&] { ply(data, "n.ply"); }),
+               Catch::Contains("n.ply: vertex " + std::to_string(bad_vertex) + ":") && Catch::Contains("NaN or infinite"));
+  }
+  SECTION("an index out of range") {
+    std::string data = good;
+    const std::size_t bad_face = mesh.num_faces() - 3;
+    const int32_t beyond = static_cast<int32_t>(nv);
+    std::memcpy(&data[body + 24 * nv + 13 * bad_face + 1 + 4], &beyond, 4);
+    CHECK_THAT(error_of([&] { ply(data, "n.ply"); }),
+               Catch::Contains("n.ply: face " + std::to_string(bad_face) + ":") &&
+                   Catch::Contains("vertex index " + std::to_string(nv) + " out of range"));
+  }
+  SECTION("a good file reads as written") {
+    const FlatMesh back = ply(good);
+    CHECK(same_bits(back.x, mesh.x));
+    CHECK(back.faces == mesh.faces);
+  }
+}
+
 TEST_CASE("io: OBJ index forms, negatives, extra columns, CRLF, comments", "[io]") {
   const std::string text =
       "# a comment\r\n"

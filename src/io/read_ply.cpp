@@ -2,7 +2,11 @@
 // Takes x, y, z from the "vertex" element (any scalar type) and the
 // vertex_indices (or vertex_index) list from the "face" element; every other
 // property and element is read past and dropped.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -460,34 +464,59 @@ bool read_triangle_body_fast(const char* body, const char* end, const Header& he
     std::memcpy(&f, bytes, 4);
     return static_cast<double>(f);
   };
+  // Fixed-size records: both loops are cut into blocks decoded side by side
+  // (a tenth of a million-triangle run's serial time otherwise). Any block
+  // that meets something it cannot take makes the whole read fall back.
+  constexpr std::size_t kGrain = std::size_t{1} << 14;
+  std::atomic<bool> taken{true};
   FlatMesh out;
   out.x.resize(nv);
   out.y.resize(nv);
   out.z.resize(nv);
-  const char* p = body;
-  for (std::size_t v = 0; v < nv; ++v, p += stride) {
-    const double c[3] = {coordinate(p + offset[0], type[0]), coordinate(p + offset[1], type[1]),
-                         coordinate(p + offset[2], type[2])};
-    if (!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2])) return false;
-    out.x[v] = c[0];
-    out.y[v] = c[1];
-    out.z[v] = c[2];
-  }
-  out.faces.resize(3 * nf);
-  for (std::size_t f = 0; f < nf; ++f, p += kFaceBytes) {
-    if (static_cast<unsigned char>(p[0]) != 3) return false;
-    int32_t* corners = &out.faces[3 * f];
-    for (int k = 0; k < 3; ++k) {
-      unsigned char bytes[4];
-      copy_bytes(p + 1 + 4 * k, 4, bytes);
-      uint32_t index;
-      std::memcpy(&index, bytes, 4);
-      // An int32 index below zero reads as a uint32 above INT32_MAX: out of range either way.
-      if (index >= nv) return false;
-      corners[k] = static_cast<int32_t>(index);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+    const char* p = body + r.begin() * stride;
+    for (std::size_t v = r.begin(); v < r.end(); ++v, p += stride) {
+      const double c[3] = {coordinate(p + offset[0], type[0]), coordinate(p + offset[1], type[1]),
+                           coordinate(p + offset[2], type[2])};
+      if (!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2])) {
+        taken.store(false, std::memory_order_relaxed);
+        return;
+      }
+      out.x[v] = c[0];
+      out.y[v] = c[1];
+      out.z[v] = c[2];
     }
-    if (first_repeated_corner(corners, 3) != 3) return false;
-  }
+  });
+  if (!taken.load()) return false;
+  const char* face_records = body + nv * stride;
+  out.faces.resize(3 * nf);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+    const char* p = face_records + r.begin() * kFaceBytes;
+    for (std::size_t f = r.begin(); f < r.end(); ++f, p += kFaceBytes) {
+      if (static_cast<unsigned char>(p[0]) != 3) {
+        taken.store(false, std::memory_order_relaxed);
+        return;
+      }
+      int32_t* corners = &out.faces[3 * f];
+      for (int k = 0; k < 3; ++k) {
+        unsigned char bytes[4];
+        copy_bytes(p + 1 + 4 * k, 4, bytes);
+        uint32_t index;
+        std::memcpy(&index, bytes, 4);
+        // An int32 index below zero reads as a uint32 above INT32_MAX: out of range either way.
+        if (index >= nv) {
+          taken.store(false, std::memory_order_relaxed);
+          return;
+        }
+        corners[k] = static_cast<int32_t>(index);
+      }
+      if (first_repeated_corner(corners, 3) != 3) {
+        taken.store(false, std::memory_order_relaxed);
+        return;
+      }
+    }
+  });
+  if (!taken.load()) return false;
   mesh = std::move(out);
   if (face_lines) face_lines->assign(nf, 0);  // no lines in a binary body, as record_face_lines
   return true;

@@ -4,8 +4,10 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <tbb/parallel_for.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -33,20 +35,20 @@ class BufferedFile {
  public:
   explicit BufferedFile(int fd) : fd_(fd) { buffer_.reserve(kCapacity); }
 
-  // Room for one formatted line (or binary record) at the end of the buffer.
+  // Room for n bytes at the end of the buffer.
   char* reserve(std::size_t n) {
     if (buffer_.size() + n > kCapacity) flush();
     const std::size_t old = buffer_.size();
     buffer_.resize(old + n);
     return buffer_.data() + old;
   }
-  // Gives back the part of the last reserve() that was not used.
-  void commit(char* end) { buffer_.resize(static_cast<std::size_t>(end - buffer_.data())); }
 
-  void append(const std::string& text) {
-    char* p = reserve(text.size());
-    std::memcpy(p, text.data(), text.size());
+  void append(const char* bytes, std::size_t n) {
+    if (n == 0) return;
+    char* p = reserve(n);
+    std::memcpy(p, bytes, n);
   }
+  void append(const std::string& text) { append(text.data(), text.size()); }
 
   void flush() {
     const char* p = buffer_.data();
@@ -73,6 +75,30 @@ class BufferedFile {
 char* put_double(char* p, double value) { return std::to_chars(p, p + 32, value).ptr; }
 char* put_int(char* p, long long value) { return std::to_chars(p, p + 24, value).ptr; }
 
+// Writes records 0 .. count-1, each formatted by format(i, p) into at most
+// `room` bytes from p (it returns the end). Blocks of records are formatted
+// side by side, each into a buffer of its own, and appended in order: the
+// bytes of one serial loop, with any thread count. Formatting is most of a
+// large mesh's writing time (shortest round-trip digits for OBJ and OFF).
+template <class Format>
+void put_records(BufferedFile& out, std::size_t count, std::size_t room, const Format& format) {
+  constexpr std::size_t kBlock = 8192, kBlocksAtOnce = 16;
+  std::vector<std::vector<char>> text(kBlocksAtOnce);
+  std::vector<std::size_t> used(kBlocksAtOnce);
+  for (std::size_t first = 0; first < count; first += kBlock * kBlocksAtOnce) {
+    const std::size_t blocks = std::min(kBlocksAtOnce, (count - first + kBlock - 1) / kBlock);
+    tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+      const std::size_t begin = first + b * kBlock, end = std::min(count, begin + kBlock);
+      std::vector<char>& block = text[b];
+      block.resize(kBlock * room);
+      char* p = block.data();
+      for (std::size_t i = begin; i < end; ++i) p = format(i, p);
+      used[b] = static_cast<std::size_t>(p - block.data());
+    });
+    for (std::size_t b = 0; b < blocks; ++b) out.append(text[b].data(), used[b]);
+  }
+}
+
 // Room for "v " + 3 doubles (at most 24 chars each) + separators.
 constexpr std::size_t kLineRoom = 96;
 
@@ -90,42 +116,34 @@ char* put_xyz(char* p, const FlatMesh& mesh, std::size_t v) {
 void write_obj(BufferedFile& out, const FlatMesh& mesh) {
   out.append("# written by ninety: " + std::to_string(mesh.num_vertices()) + " vertices, " +
              std::to_string(mesh.num_faces()) + " faces\n");
-  for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
-    char* p = out.reserve(kLineRoom);
+  put_records(out, mesh.num_vertices(), kLineRoom, [&](std::size_t v, char* p) {
     *p++ = 'v', *p++ = ' ';
-    p = put_xyz(p, mesh, v);
-    out.commit(p);
-  }
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
-    char* p = out.reserve(kLineRoom);
+    return put_xyz(p, mesh, v);
+  });
+  put_records(out, mesh.num_faces(), kLineRoom, [&](std::size_t f, char* p) {
     *p++ = 'f';
     for (int k = 0; k < 3; ++k) {
       *p++ = ' ';
       p = put_int(p, static_cast<long long>(mesh.faces[3 * f + k]) + 1);  // OBJ counts from 1
     }
     *p++ = '\n';
-    out.commit(p);
-  }
+    return p;
+  });
 }
 
 void write_off(BufferedFile& out, const FlatMesh& mesh) {
   out.append("OFF\n" + std::to_string(mesh.num_vertices()) + " " +
              std::to_string(mesh.num_faces()) + " 0\n");
-  for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
-    char* p = out.reserve(kLineRoom);
-    p = put_xyz(p, mesh, v);
-    out.commit(p);
-  }
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
-    char* p = out.reserve(kLineRoom);
+  put_records(out, mesh.num_vertices(), kLineRoom, [&](std::size_t v, char* p) { return put_xyz(p, mesh, v); });
+  put_records(out, mesh.num_faces(), kLineRoom, [&](std::size_t f, char* p) {
     *p++ = '3';
     for (int k = 0; k < 3; ++k) {
       *p++ = ' ';
       p = put_int(p, mesh.faces[3 * f + k]);
     }
     *p++ = '\n';
-    out.commit(p);
-  }
+    return p;
+  });
 }
 
 bool host_is_little_endian() {
@@ -151,17 +169,16 @@ void write_ply(BufferedFile& out, const FlatMesh& mesh) {
              std::to_string(mesh.num_faces()) +
              "\nproperty list uchar int vertex_indices\nend_header\n");
   const bool swap = !host_is_little_endian();
-  for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
-    char* p = out.reserve(24);
+  put_records(out, mesh.num_vertices(), 24, [&](std::size_t v, char* p) {
     p = put_le(p, mesh.x[v], swap);
     p = put_le(p, mesh.y[v], swap);
-    put_le(p, mesh.z[v], swap);
-  }
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
-    char* p = out.reserve(13);
+    return put_le(p, mesh.z[v], swap);
+  });
+  put_records(out, mesh.num_faces(), 13, [&](std::size_t f, char* p) {
     *p++ = 3;
     for (int k = 0; k < 3; ++k) p = put_le(p, mesh.faces[3 * f + k], swap);
-  }
+    return p;
+  });
 }
 
 std::string lowercase_extension(const std::string& path) {
