@@ -62,12 +62,20 @@ class BufferedFile {
       p += put;
       left -= static_cast<std::size_t>(put);
     }
+#if defined(__linux__)
+    // Start writing this piece to disk now, while the next is formatted, so
+    // that the final fsync waits only for the last ones (it was a third of
+    // writing a 25 MB PLY). A hint: its failure changes nothing.
+    ::sync_file_range(fd_, static_cast<off_t>(written_), static_cast<off_t>(buffer_.size()), SYNC_FILE_RANGE_WRITE);
+#endif
+    written_ += buffer_.size();
     buffer_.clear();
   }
 
  private:
   static constexpr std::size_t kCapacity = std::size_t(1) << 20;
   int fd_;
+  std::size_t written_ = 0;
   std::vector<char> buffer_;
 };
 
