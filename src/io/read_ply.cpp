@@ -464,9 +464,9 @@ bool read_triangle_body_fast(const char* body, const char* end, const Header& he
     std::memcpy(&f, bytes, 4);
     return static_cast<double>(f);
   };
-  // Fixed-size records: both loops are cut into blocks decoded side by side
-  // (a tenth of a million-triangle run's serial time otherwise). Any block
-  // that meets something it cannot take makes the whole read fall back.
+  // Fixed-size records: both loops are cut into blocks decoded side by side,
+  // so decoding a large file runs on every thread. Any block that meets
+  // something it cannot take makes the whole read fall back.
   constexpr std::size_t kGrain = std::size_t{1} << 14;
   std::atomic<bool> taken{true};
   FlatMesh out;
