@@ -24,13 +24,24 @@ std::array<int32_t, 2> sliver_edge(const CornerMesh& mesh, int32_t t, double sli
   return {u, w};
 }
 
-int32_t collapse_short_edge(OperatorContext& ctx, int32_t u, int32_t w) {
+int32_t collapse_cluster(OperatorContext& ctx, const int32_t* cluster, int count) {
   CornerMesh& mesh = ctx.mesh;
-  if (mesh.is_boundary_vertex(u) || mesh.is_boundary_vertex(w)) return -1;
-  thread_local std::vector<int32_t> faces;
+  for (int i = 0; i < count; ++i)
+    if (mesh.is_boundary_vertex(cluster[i])) return -1;
+  thread_local std::vector<int32_t> faces, star;
   thread_local VoidRegion region;
-  edge_star(mesh, u, w, faces);
-  if (!build_closed_void(mesh, faces, region) || region.interior.size() != 2 || !region.closed) return -1;
+  // The cluster's stars, each triangle once (for a pair: edge_star's order).
+  vertex_star(mesh, cluster[0], faces);
+  for (int i = 1; i < count; ++i) {
+    vertex_star(mesh, cluster[i], star);
+    for (int32_t t : star)
+      if (std::find(faces.begin(), faces.end(), t) == faces.end()) faces.push_back(t);
+  }
+  // Every vertex of the cluster is inside the union of its stars; any other
+  // vertex inside would go too, so the void must hold the cluster alone.
+  if (!build_closed_void(mesh, faces, region) || region.interior.size() != static_cast<std::size_t>(count) ||
+      !region.closed)
+    return -1;
   const double cos_max = ctx.bounds.cos_max;
   StarQuality before;
   for (int32_t t : region.faces)
@@ -43,12 +54,18 @@ int32_t collapse_short_edge(OperatorContext& ctx, int32_t u, int32_t w) {
   auto acceptable = [&](Vec3 p) {
     return star_improves_at(ring.data(), region.edges(), true, p, before, ctx.bounds) && fan.keeps_orientation(p);
   };
-  const Vec3 pu = position(mesh, u), pw = position(mesh, w);
-  const double half = 0.5 * norm(pw - pu);
   auto commit = [&](Vec3 p) { return refill_with(ctx, region, p); };
-  if (acceptable(pu)) return commit(pu);
-  if (acceptable(pw)) return commit(pw);
-  const SurfaceIndex::Closest middle = ctx.surface.closest_point(0.5 * (pu + pw), half);
+  Vec3 sum = position(mesh, cluster[0]);
+  for (int i = 0; i < count; ++i) {
+    const Vec3 p = position(mesh, cluster[i]);
+    if (acceptable(p)) return commit(p);
+    if (i > 0) sum = sum + p;
+  }
+  // The cluster's centre on the surface, searched within its reach.
+  const Vec3 centre = (1.0 / count) * sum;
+  double reach = 0.5 * norm(position(mesh, cluster[1]) - position(mesh, cluster[0]));
+  for (int i = 0; count > 2 && i < count; ++i) reach = std::max(reach, norm(position(mesh, cluster[i]) - centre));
+  const SurfaceIndex::Closest middle = ctx.surface.closest_point(centre, reach);
   if (!std::isfinite(middle.distance)) return -1;
   const Vec3 mid = middle.point;
   if (acceptable(mid)) return commit(mid);
@@ -56,6 +73,48 @@ int32_t collapse_short_edge(OperatorContext& ctx, int32_t u, int32_t w) {
     return std::isfinite(c.distance) && acceptable(c.point);
   });
   return q ? commit(*q) : -1;
+}
+
+int32_t collapse_short_edge(OperatorContext& ctx, int32_t u, int32_t w) {
+  const int32_t pair[2] = {u, w};
+  return collapse_cluster(ctx, pair, 2);
+}
+
+namespace {
+
+// Whether x is one of a, b, c or a neighbour of one.
+bool within_one_edge(const CornerMesh& mesh, int32_t x, const std::array<int32_t, 3>& of) {
+  thread_local std::vector<int32_t> corners;
+  for (int32_t a : of) {
+    if (x == a) return true;
+    mesh.corners_around(a, corners);
+    for (int32_t c : corners)
+      if (mesh.V[CornerMesh::next(c)] == x || mesh.V[CornerMesh::prev(c)] == x) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+int32_t collapse_tiny_triangle_on(OperatorContext& ctx, int32_t u, int32_t w, const std::array<int32_t, 3>& near) {
+  CornerMesh& mesh = ctx.mesh;
+  const double length = norm(position(mesh, w) - position(mesh, u));
+  // The two triangles on edge (u, w): the corners of u whose next vertex is w, or the reverse.
+  thread_local std::vector<int32_t> corners;
+  mesh.corners_around(u, corners);
+  for (int32_t c : corners) {
+    const int32_t n = mesh.V[CornerMesh::next(c)], p = mesh.V[CornerMesh::prev(c)];
+    if (n != w && p != w) continue;
+    const int32_t x = n == w ? p : n;
+    const Vec3 px = position(mesh, x);
+    if (norm(px - position(mesh, u)) > kTinyTriangleRatio * length ||
+        norm(px - position(mesh, w)) > kTinyTriangleRatio * length || !within_one_edge(mesh, x, near))
+      continue;
+    const int32_t triple[3] = {u, w, x};
+    const int32_t merged = collapse_cluster(ctx, triple, 3);
+    if (merged >= 0) return merged;
+  }
+  return -1;
 }
 
 bool collapse_slivers_beside(OperatorContext& ctx, int32_t t, double degrees) {
@@ -80,7 +139,12 @@ bool collapse_slivers_beside(OperatorContext& ctx, int32_t t, double degrees) {
     }
     if (!beside) continue;
     const std::array<int32_t, 2> edge = sliver_edge(mesh, f, degrees);
-    if (edge[0] >= 0 && collapse_short_edge(ctx, edge[0], edge[1]) >= 0) any = true;
+    if (edge[0] < 0) continue;
+    // A short edge that cannot go alone may be a side of a tiny triangle
+    // (three vertices almost on top of one another): the three go together.
+    if (collapse_short_edge(ctx, edge[0], edge[1]) >= 0 ||
+        collapse_tiny_triangle_on(ctx, edge[0], edge[1], {a, b, c}) >= 0)
+      any = true;
   }
   return any;
 }

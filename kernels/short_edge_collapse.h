@@ -30,11 +30,30 @@ namespace ninety {
 // two edges of u and w.
 int32_t collapse_short_edge(OperatorContext& ctx, int32_t u, int32_t w);
 
+// The same for `count` (2 or 3) interior vertices joined by edges, a short
+// edge or a triangle: their stars are removed together and refilled from
+// one new vertex, tried at each old position, then at the cluster's centre
+// on the surface and toward the ring's centroid; the same acceptance.
+// Reads and writes within two edges of the cluster.
+int32_t collapse_cluster(OperatorContext& ctx, const int32_t* cluster, int count);
+
+// Where a pair will not collapse because a third vertex lies as close, as
+// at a triangle whose three vertices marching cubes put almost on one
+// point (their short edges rigid two by two): collapses the three vertices
+// of a triangle on edge (u, w) whose other sides are at most
+// kTinyTriangleRatio times |uw| and whose third vertex is one of `near` or
+// next to one (so that, with u and w as near, it reads and writes no
+// further than collapse_short_edge does from there), as collapse_cluster.
+// The new vertex or -1.
+constexpr double kTinyTriangleRatio = 4.0;
+int32_t collapse_tiny_triangle_on(OperatorContext& ctx, int32_t u, int32_t w, const std::array<int32_t, 3>& near);
+
 // Collapses, as above, the edge across the smallest angle of each triangle
 // that shares a vertex with triangle t and whose smallest angle is below
-// `degrees`, one after the other while t lives; true when any went. The
-// escape for a triangle that resists: reads and writes within three edges
-// of t's vertices.
+// `degrees` (or, where that edge will not go alone, the tiny triangle on
+// it), one after the other while t lives; true when any went. The escape
+// for a triangle that resists: reads and writes within four edges of t's
+// vertices.
 bool collapse_slivers_beside(OperatorContext& ctx, int32_t t, double degrees);
 
 // The edge across the smallest angle of triangle t when that angle is

@@ -134,6 +134,107 @@ TEST_CASE("short-edge collapse: two almost coincident lattice vertices become on
   CHECK(b.mesh.z[v] == 0.0);
 }
 
+// The lattice with its centre vertex replaced by a tiny triangle (three
+// vertices a hundredth of an edge from where the centre was, toward the
+// middles of three of its six triangles): ten triangles instead of six,
+// needles from the tiny triangle's sides out to the old ring. Returns the
+// three vertices.
+std::array<int32_t, 3> replace_centre_by_tiny_triangle(FlatMesh& f) {
+  // The centre's ring, counter-clockwise: each of its triangles (centre, p, q) links p to q.
+  std::vector<int32_t> next_of(f.num_vertices(), -1), kept;
+  for (std::size_t t = 0; t < f.num_faces(); ++t) {
+    const int32_t* c = &f.faces[3 * t];
+    int k = 0;
+    while (k < 3 && c[k] != kCentre) ++k;
+    if (k == 3) {
+      kept.insert(kept.end(), c, c + 3);
+      continue;
+    }
+    next_of[c[(k + 1) % 3]] = c[(k + 2) % 3];
+  }
+  std::vector<int32_t> ring;
+  int32_t start = -1;
+  for (std::size_t v = 0; v < next_of.size() && start < 0; ++v)
+    if (next_of[v] >= 0) start = static_cast<int32_t>(v);
+  for (int32_t v = start; ring.empty() || v != start; v = next_of[v]) ring.push_back(v);
+  REQUIRE(ring.size() == 6);
+  f.faces = kept;
+  // The first of the three is the centre itself, moved (no vertex is left unused).
+  std::array<int32_t, 3> tiny{};
+  const double cx = f.x[kCentre], cy = f.y[kCentre];
+  for (int i = 0; i < 3; ++i) {
+    // Toward the middle of the triangle (centre, ring[2i], ring[2i+1]).
+    const int32_t p = ring[2 * i], q = ring[2 * i + 1];
+    const double dx = 0.5 * (f.x[p] + f.x[q]) - cx, dy = 0.5 * (f.y[p] + f.y[q]) - cy;
+    const double scale = 0.01 / std::sqrt(dx * dx + dy * dy);
+    if (i == 0) {
+      tiny[i] = kCentre;
+      f.x[kCentre] = cx + scale * dx;
+      f.y[kCentre] = cy + scale * dy;
+    } else {
+      tiny[i] = static_cast<int32_t>(f.num_vertices());
+      f.add_vertex(cx + scale * dx, cy + scale * dy, 0.0);
+    }
+  }
+  const int32_t a = tiny[0], b = tiny[1], c = tiny[2];
+  const std::vector<int32_t>& n = ring;
+  f.add_face(a, n[0], n[1]);
+  f.add_face(a, n[1], b);
+  f.add_face(b, n[1], n[2]);
+  f.add_face(b, n[2], n[3]);
+  f.add_face(b, n[3], c);
+  f.add_face(c, n[3], n[4]);
+  f.add_face(c, n[4], n[5]);
+  f.add_face(c, n[5], a);
+  f.add_face(a, n[5], n[0]);
+  f.add_face(a, b, c);
+  return tiny;
+}
+
+TEST_CASE("cluster collapse: a tiny triangle's three vertices become one", "[cleanup]") {
+  FlatMesh f = test::triangle_lattice(kRows, kCols);
+  const std::array<int32_t, 3> three = replace_centre_by_tiny_triangle(f);
+  Bench b(f);
+  const MeshAngles before = test::measure_angles(b.mesh, b.bounds.cos_max);
+  REQUIRE(before.min_angle < 3);  // the needles from the tiny triangle's sides
+  const int32_t faces = b.mesh.live_faces(), vertices = b.mesh.live_vertices();
+  SECTION("collapse_cluster") {
+    auto ctx = b.context();
+    const int32_t v = collapse_cluster(ctx, three.data(), 3);
+    REQUIRE(v >= 0);
+    CHECK(check_corner_mesh(b.mesh).empty());
+    CHECK(b.mesh.live_faces() == faces - 4);  // the lattice's six triangles again
+    CHECK(b.mesh.live_vertices() == vertices - 2);
+    for (int32_t gone : three)
+      if (gone != v) CHECK_FALSE(b.mesh.vertex_alive(gone));
+    const MeshAngles after = test::measure_angles(b.mesh, b.bounds.cos_max);
+    CHECK(after.bad <= before.bad);
+    CHECK(after.min_angle > 10 * before.min_angle);
+    CHECK(b.mesh.z[v] == 0.0);
+  }
+  SECTION("found from one of its short edges, within reach") {
+    auto ctx = b.context();
+    CHECK(collapse_tiny_triangle_on(ctx, three[0], three[1], {three[0], three[0], three[0]}) >= 0);
+    CHECK(b.mesh.live_faces() == faces - 4);
+  }
+  SECTION("not when its third vertex is beyond reach") {
+    const test::Snapshot unchanged(b.mesh);
+    auto ctx = b.context();
+    CHECK(collapse_tiny_triangle_on(ctx, three[0], three[1], {0, 0, 0}) < 0);  // a lattice corner
+    CHECK(unchanged.same_as(b.mesh));
+  }
+}
+
+TEST_CASE("cluster collapse: a regular lattice's triangle is refused bit-identically", "[cleanup]") {
+  // Its sides are as long as the edge, so it is tried; one vertex for three
+  // leaves nine neighbours and angles far from 60 degrees: worse.
+  Bench b(test::triangle_lattice(kRows, kCols));
+  const test::Snapshot unchanged(b.mesh);
+  auto ctx = b.context();
+  CHECK(collapse_tiny_triangle_on(ctx, kCentre, kCentre + 1, {kCentre, kCentre + 1, kCentre}) < 0);
+  CHECK(unchanged.same_as(b.mesh));
+}
+
 TEST_CASE("short-edge collapse: an edge whose collapse would make things worse is refused", "[cleanup]") {
   // In the regular lattice any collapse leaves a vertex with eight
   // neighbours and angles far from 60 degrees: worse, never better.
@@ -176,6 +277,22 @@ TEST_CASE("clean-up: every committed collapse and flip keeps the contract on a m
     CHECK_FALSE(b.mesh.vertex_alive(edge[0] == v ? edge[1] : edge[0]));
     check_after_commit({v});
   }
+  // The escape's move: where a thin triangle's short edge will not go
+  // alone, the tiny triangle on it.
+  int triples = 0;
+  for (int32_t t = 0; t < b.mesh.face_slots(); ++t) {
+    const std::array<int32_t, 2> edge = sliver_edge(b.mesh, t, 15.0);
+    if (edge[0] < 0) continue;
+    const test::Snapshot snapshot(b.mesh);
+    const int32_t v = collapse_tiny_triangle_on(ctx, edge[0], edge[1], {edge[0], edge[1], edge[0]});
+    if (v < 0) {
+      REQUIRE(snapshot.same_as(b.mesh));
+      continue;
+    }
+    ++triples;
+    CHECK(b.mesh.live_vertices() == static_cast<int32_t>(std::count_if(snapshot.vc.begin(), snapshot.vc.end(), [](int32_t c) { return c >= 0; })) - 2);
+    check_after_commit({v});
+  }
   for (int32_t v = 0; v < b.mesh.vertex_slots(); ++v) {
     if (!b.mesh.vertex_alive(v)) continue;
     const int32_t valence = b.mesh.valence(v);
@@ -193,8 +310,9 @@ TEST_CASE("clean-up: every committed collapse and flip keeps the contract on a m
     for (int32_t u = 0; u < b.mesh.vertex_slots(); ++u)
       if (u != v) CHECK((snapshot.x[u] == b.mesh.x[u] && snapshot.y[u] == b.mesh.y[u] && snapshot.z[u] == b.mesh.z[u]));
   }
-  INFO(collapses << " collapses, " << flips << " flips");
+  INFO(collapses << " collapses, " << triples << " tiny triangles, " << flips << " flips");
   CHECK(collapses > 0);
+  CHECK(triples > 0);
   CHECK(flips > 0);
   CHECK(now.bad < start.bad);
   CHECK(now.min_angle > start.min_angle);  // the slivers went
