@@ -55,16 +55,16 @@ int32_t collapse_cluster(OperatorContext& ctx, const int32_t* cluster, int count
     return star_improves_at(ring.data(), region.edges(), true, p, before, ctx.bounds) && fan.keeps_orientation(p);
   };
   auto commit = [&](Vec3 p) { return refill_with(ctx, region, p); };
+  for (int i = 0; i < count; ++i)
+    if (acceptable(position(mesh, cluster[i]))) return commit(position(mesh, cluster[i]));
+  // The cluster's centre on the surface, searched within its reach (for a
+  // pair: the midpoint, within half the edge).
   Vec3 sum = position(mesh, cluster[0]);
-  for (int i = 0; i < count; ++i) {
-    const Vec3 p = position(mesh, cluster[i]);
-    if (acceptable(p)) return commit(p);
-    if (i > 0) sum = sum + p;
-  }
-  // The cluster's centre on the surface, searched within its reach.
+  for (int i = 1; i < count; ++i) sum = sum + position(mesh, cluster[i]);
   const Vec3 centre = (1.0 / count) * sum;
   double reach = 0.5 * norm(position(mesh, cluster[1]) - position(mesh, cluster[0]));
-  for (int i = 0; count > 2 && i < count; ++i) reach = std::max(reach, norm(position(mesh, cluster[i]) - centre));
+  if (count > 2)
+    for (int i = 0; i < count; ++i) reach = std::max(reach, norm(position(mesh, cluster[i]) - centre));
   const SurfaceIndex::Closest middle = ctx.surface.closest_point(centre, reach);
   if (!std::isfinite(middle.distance)) return -1;
   const Vec3 mid = middle.point;
