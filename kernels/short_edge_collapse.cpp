@@ -51,8 +51,26 @@ int32_t collapse_cluster(OperatorContext& ctx, const int32_t* cluster, int count
   ring.clear();
   for (int32_t r : region.ring) ring.push_back(position(mesh, r));
   const FanConstraints fan(mesh, region, ctx.bounds, AcceptMode::Strict);
+  // A pair's fan faces as the removed triangles did (FanConstraints). Around
+  // a tiny triangle those are needles whose normals swing with the least
+  // move of a vertex, and the fold and crease tests against them refused
+  // every candidate on the gyroids measured; there each new triangle faces
+  // within the fold bound of the input surface near it instead.
+  auto faces_input_surface = [&](Vec3 p) {
+    for (int32_t i = 0; i < region.edges(); ++i) {
+      const Vec3 a = ring[static_cast<std::size_t>(i)], b = ring[static_cast<std::size_t>(region.ring_next(i))];
+      const Vec3 n = cross(b - a, p - a);
+      const double length = norm(n);
+      const SurfaceIndex::Closest near = ctx.surface.closest_point((1.0 / 3.0) * (a + b + p));
+      if (!(length > 0) || near.triangle < 0 ||
+          dot(n, ctx.surface.triangle_normal(near.triangle)) < ctx.bounds.cos_fold * length)
+        return false;
+    }
+    return true;
+  };
   auto acceptable = [&](Vec3 p) {
-    return star_improves_at(ring.data(), region.edges(), true, p, before, ctx.bounds) && fan.keeps_orientation(p);
+    return star_improves_at(ring.data(), region.edges(), true, p, before, ctx.bounds) &&
+           (count == 2 ? fan.keeps_orientation(p) : faces_input_surface(p));
   };
   auto commit = [&](Vec3 p) { return refill_with(ctx, region, p); };
   for (int i = 0; i < count; ++i)

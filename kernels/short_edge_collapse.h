@@ -33,8 +33,11 @@ int32_t collapse_short_edge(OperatorContext& ctx, int32_t u, int32_t w);
 // The same for `count` (2 or 3) interior vertices joined by edges, a short
 // edge or a triangle: their stars are removed together and refilled from
 // one new vertex, tried at each old position, then at the cluster's centre
-// on the surface and toward the ring's centroid; the same acceptance.
-// Reads and writes within two edges of the cluster.
+// on the surface and toward the ring's centroid; the same acceptance,
+// except that for three each new triangle must face within the fold bound
+// of the input surface's normal near it (the removed triangles there are
+// needles, whose normals say little). Reads and writes within two edges
+// of the cluster.
 int32_t collapse_cluster(OperatorContext& ctx, const int32_t* cluster, int count);
 
 // Where a pair will not collapse because a third vertex lies as close, as
