@@ -53,9 +53,9 @@ int32_t collapse_cluster(OperatorContext& ctx, const int32_t* cluster, int count
   const FanConstraints fan(mesh, region, ctx.bounds, AcceptMode::Strict);
   // A pair's fan faces as the removed triangles did (FanConstraints). Around
   // a tiny triangle those are needles whose normals swing with the least
-  // move of a vertex, and the fold and crease tests against them refused
-  // every candidate on the gyroids measured; there each new triangle faces
-  // within the fold bound of the input surface near it instead.
+  // move of a vertex (on a 120k gyroid the fold and crease tests against
+  // them refused every candidate that improved the angles), so there each
+  // new triangle faces within the fold bound of the input surface near it.
   auto faces_input_surface = [&](Vec3 p) {
     for (int32_t i = 0; i < region.edges(); ++i) {
       const Vec3 a = ring[static_cast<std::size_t>(i)], b = ring[static_cast<std::size_t>(region.ring_next(i))];
