@@ -39,10 +39,7 @@ bool remove_boundary_vertex_on_trial(CornerMesh& mesh, int32_t v, BoundaryRemova
   const Vec3 pv = position(mesh, v), p0 = position(mesh, r0), p2 = position(mesh, r2);
   if (dot(normalized(pv - p2), normalized(p0 - pv)) < std::cos(kStraightTurn * kDegree)) return false;
   if (!mesh.is_boundary_vertex(r1) && mesh.valence(r1) - 1 < 3) return false;
-  std::vector<int32_t> corners;
-  mesh.corners_around(r0, corners);
-  for (int32_t c : corners)
-    if (mesh.V[CornerMesh::next(c)] == r2 || mesh.V[CornerMesh::prev(c)] == r2) return false;
+  if (mesh.joined(r0, r2)) return false;
   record.vertex = v;
   // The second slot, where the committed removal has always put the merged
   // triangle (its two slots freed, then the last one taken again).
@@ -110,10 +107,7 @@ bool remove_boundary_vertex(OperatorContext& ctx, int32_t v, RandomStream& rng) 
   // r1 loses a triangle; the edge r2 -> r0 must not exist yet.
   const bool r1_inside = !mesh.is_boundary_vertex(r1);
   if (r1_inside && mesh.valence(r1) - 1 < 3) return false;
-  std::vector<int32_t> corners;
-  mesh.corners_around(r0, corners);
-  for (int32_t c : corners)
-    if (mesh.V[CornerMesh::next(c)] == r2 || mesh.V[CornerMesh::prev(c)] == r2) return false;
+  if (mesh.joined(r0, r2)) return false;
   if (!merged_triangle_fits(mesh, fan, ctx.bounds)) {
     // Usually r1 sits too close to the boundary for the merged triangle:
     // move it (without making anything worse) toward the apex of a

@@ -40,10 +40,7 @@ bool flip_edge(CornerMesh& mesh, int32_t c, const AngleBounds& bounds, FlipRecor
   const int32_t t1 = CornerMesh::face_of(c), t2 = CornerMesh::face_of(oc);
   const int32_t w = mesh.V[c], a = mesh.V[CornerMesh::next(c)], b = mesh.V[CornerMesh::prev(c)], d = mesh.V[oc];
   if (w == d) return false;
-  std::vector<int32_t> corners;
-  mesh.corners_around(w, corners);
-  for (int32_t k : corners)
-    if (mesh.V[CornerMesh::next(k)] == d || mesh.V[CornerMesh::prev(k)] == d) return false;
+  if (mesh.joined(w, d)) return false;
   for (int32_t v : {a, b}) {
     const int32_t least = mesh.is_boundary_vertex(v) ? 2 : 3;
     if (mesh.valence(v) - 1 < least) return false;

@@ -98,22 +98,6 @@ int32_t collapse_short_edge(OperatorContext& ctx, int32_t u, int32_t w) {
   return collapse_cluster(ctx, pair, 2);
 }
 
-namespace {
-
-// Whether x is one of a, b, c or a neighbour of one.
-bool within_one_edge(const CornerMesh& mesh, int32_t x, const std::array<int32_t, 3>& of) {
-  thread_local std::vector<int32_t> corners;
-  for (int32_t a : of) {
-    if (x == a) return true;
-    mesh.corners_around(a, corners);
-    for (int32_t c : corners)
-      if (mesh.V[CornerMesh::next(c)] == x || mesh.V[CornerMesh::prev(c)] == x) return true;
-  }
-  return false;
-}
-
-}  // namespace
-
 int32_t collapse_tiny_triangle_on(OperatorContext& ctx, int32_t u, int32_t w, const std::array<int32_t, 3>& near) {
   CornerMesh& mesh = ctx.mesh;
   const double length = norm(position(mesh, w) - position(mesh, u));
@@ -126,7 +110,8 @@ int32_t collapse_tiny_triangle_on(OperatorContext& ctx, int32_t u, int32_t w, co
     const int32_t x = n == w ? p : n;
     const Vec3 px = position(mesh, x);
     if (norm(px - position(mesh, u)) > kTinyTriangleRatio * length ||
-        norm(px - position(mesh, w)) > kTinyTriangleRatio * length || !within_one_edge(mesh, x, near))
+        norm(px - position(mesh, w)) > kTinyTriangleRatio * length ||
+        std::none_of(near.begin(), near.end(), [&](int32_t a) { return x == a || mesh.joined(a, x); }))
       continue;
     const int32_t triple[3] = {u, w, x};
     const int32_t merged = collapse_cluster(ctx, triple, 3);

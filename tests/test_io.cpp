@@ -70,6 +70,16 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
+// Written to `path` and read back, the mesh is the same to the last bit.
+void check_round_trip(const std::string& path, const FlatMesh& mesh) {
+  write_mesh(path, mesh);
+  const FlatMesh back = read_mesh(path);
+  CHECK(same_bits(back.x, mesh.x));
+  CHECK(same_bits(back.y, mesh.y));
+  CHECK(same_bits(back.z, mesh.z));
+  CHECK(back.faces == mesh.faces);
+}
+
 // Coordinates chosen to break anything short of shortest-round-trip output.
 FlatMesh awkward_mesh() {
   FlatMesh m;
@@ -92,24 +102,6 @@ void put(std::string& out, T value, bool big_endian) {
   out.append(bytes, sizeof(T));
 }
 
-}  // namespace
-
-TEST_CASE("io: round trip is bit exact for every format", "[io]") {
-  TempDir dir;
-  const FlatMesh mesh = awkward_mesh();
-  for (const char* name : {"m.obj", "m.off", "m.ply", "UPPER.OBJ"}) {
-    SECTION(name) {
-      const std::string path = dir.file(name);
-      write_mesh(path, mesh);
-      const FlatMesh back = read_mesh(path);
-      CHECK(same_bits(back.x, mesh.x));
-      CHECK(same_bits(back.y, mesh.y));
-      CHECK(same_bits(back.z, mesh.z));
-      CHECK(back.faces == mesh.faces);
-    }
-  }
-}
-
 // A strip of n quads (2n triangles, 2n + 2 vertices) with coordinates that
 // use every digit of a double: large enough that the binary PLY reader and
 // every writer cut it into many blocks handled side by side.
@@ -126,18 +118,24 @@ FlatMesh long_strip(int n) {
   return m;
 }
 
+}  // namespace
+
+TEST_CASE("io: round trip is bit exact for every format", "[io]") {
+  TempDir dir;
+  const FlatMesh mesh = awkward_mesh();
+  for (const char* name : {"m.obj", "m.off", "m.ply", "UPPER.OBJ"}) {
+    SECTION(name) {
+      check_round_trip(dir.file(name), mesh);
+    }
+  }
+}
+
 TEST_CASE("io: a mesh of many blocks round-trips bit exact, in order, in every format", "[io]") {
   TempDir dir;
   const FlatMesh mesh = long_strip(150000);  // 300,002 vertices, 300,000 faces
   for (const char* name : {"m.obj", "m.off", "m.ply"}) {
     SECTION(name) {
-      const std::string path = dir.file(name);
-      write_mesh(path, mesh);
-      const FlatMesh back = read_mesh(path);
-      CHECK(same_bits(back.x, mesh.x));
-      CHECK(same_bits(back.y, mesh.y));
-      CHECK(same_bits(back.z, mesh.z));
-      CHECK(back.faces == mesh.faces);
+      check_round_trip(dir.file(name), mesh);
     }
   }
 }

@@ -178,6 +178,15 @@ void CornerMesh::corners_around(int32_t v, std::vector<int32_t>& out) const {
   } while (c >= 0 && c != first);
 }
 
+bool CornerMesh::joined(int32_t u, int32_t w) const {
+  // Every neighbour of u is the next or previous vertex of one of its corners.
+  thread_local std::vector<int32_t> corners;
+  corners_around(u, corners);
+  for (int32_t c : corners)
+    if (V[next(c)] == w || V[prev(c)] == w) return true;
+  return false;
+}
+
 bool CornerMesh::is_boundary_vertex(int32_t v) const {
   const int32_t start = vertex_corner[v];
   int32_t c = start;

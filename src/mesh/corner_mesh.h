@@ -62,6 +62,8 @@ class CornerMesh {
   // first is the one whose edge to V[next(c)] is a boundary edge.
   void corners_around(int32_t v, std::vector<int32_t>& out) const;
   bool is_boundary_vertex(int32_t v) const;
+  // Whether an edge joins u and w.
+  bool joined(int32_t u, int32_t w) const;
   // The number of triangles at v, or `cap` when there are at least that many.
   int32_t valence(int32_t v, int32_t cap = INT32_MAX) const;
 
