@@ -17,8 +17,9 @@ asan_exclude='too big for the memory allowed|cmake consumer'
 # Under TSan: every test that runs passes on more than one thread
 # (determinism with 1, 2 and 8 threads, the end-to-end runs, the CLI remesh
 # runs with SIGINT/SIGTERM and --check, the default hybrid schedule and the
-# per-patch scheduler with 2 and 3 threads) -- the rest is serial code.
-tsan_include='^determinism:|^e2e:|^cli: SIG|--check|^rl: the hybrid|^rl: the per-patch scheduler gives the same result'
+# per-patch scheduler with 2 and 3 threads), and the boundary index whose
+# BVH Embree builds on several threads -- the rest is serial code.
+tsan_include='^determinism:|^predicates: the boundary index built on several threads|^e2e:|^cli: SIG|--check|^rl: the hybrid|^rl: the per-patch scheduler gives the same result'
 
 build() {  # DIR SANITIZER-FLAGS [MORE-COMPILE-FLAGS]
   cmake -S . -B "$1" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-Og -g1" \

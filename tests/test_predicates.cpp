@@ -5,6 +5,8 @@
 #include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
+#include <tbb/task_arena.h>
 
 #include "engine/remesher.h"
 #include "engine/schedule.h"
@@ -300,6 +302,33 @@ TEST_CASE("predicates: surface index finds triangles and closest points", "[pred
   // The lattice is open: its boundary is four sides long.
   CHECK(index.boundary_segments().size() / 2 == 2 * (5 + 5));
   CHECK(index.distance_to_boundary({0.1, 2.0, 0.0}) == Approx(0.1).margin(0.3));
+}
+
+TEST_CASE("predicates: the boundary index built on several threads gives the exact distance to the boundary",
+          "[predicates]") {
+  // A strip two vertices wide is nearly all boundary (10,000 segments), so
+  // Embree splits the boundary BVH's build among TBB's threads, which call
+  // the project's box function. Under TSan this is the hand-off
+  // surface_index.cpp states (without it, reported at the first build).
+  const FlatMesh m = test::triangle_lattice(2, 5001);
+  tbb::task_arena arena(2);
+  RandomStream rng(5, 1);
+  for (int build = 0; build < 3; ++build) {
+    arena.execute([&] {
+      SurfaceIndex index(m);
+      const auto& ends = index.boundary_segments();
+      REQUIRE(ends.size() / 2 == 2 * 5000 + 2);
+      for (int trial = 0; trial < 40; ++trial) {
+        // About the strip: a vertex moved by up to 3 edge lengths.
+        const Vec3 p = index.vertex(static_cast<int32_t>(rng.next() % m.num_vertices())) +
+                       6.0 * Vec3{rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5};
+        double brute = std::numeric_limits<double>::infinity();
+        for (std::size_t s = 0; s < ends.size(); s += 2)
+          brute = std::min(brute, norm(closest_point_on_segment(p, index.vertex(ends[s]), index.vertex(ends[s + 1])) - p));
+        REQUIRE(index.distance_to_boundary(p) == brute);
+      }
+    });
+  }
 }
 
 TEST_CASE("predicates: a repeated surface domain is the one computed afresh, for that surface only", "[predicates]") {

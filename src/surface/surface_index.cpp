@@ -29,6 +29,29 @@ struct SurfaceIndex::Embree {
 
 namespace {
 
+// Embree builds the boundary BVH on TBB's threads and calls segment_bounds
+// there: it reads the boxes index_boundary wrote on the calling thread and
+// writes Embree's own. Both libraries are Debian binaries, not instrumented,
+// so ThreadSanitizer cannot see that rtcCommitScene hands the boxes over and
+// waits for the build, and reports races (one seen in CI, where a worker took
+// a block of the build). Under TSan these state the two hand-offs, as
+// scripts/tsan/tbb/ does for the project's own loops; elsewhere they are
+// nothing.
+#if defined(__SANITIZE_THREAD__)
+extern "C" void __tsan_acquire(void* addr);
+extern "C" void __tsan_release(void* addr);
+void tsan_release(const void* token) { __tsan_release(const_cast<void*>(token)); }
+void tsan_acquire(const void* token) { __tsan_acquire(const_cast<void*>(token)); }
+#else
+void tsan_release(const void*) {}
+void tsan_acquire(const void*) {}
+#endif
+
+// The two tokens: the caller's boxes to the callbacks before the build, the
+// callbacks' boxes back to the caller after it.
+const void* boxes_handed_over(const float* boxes) { return boxes; }
+const void* build_finished(const float* boxes) { return boxes + 1; }
+
 struct CollectQuery {
   std::vector<int32_t>* out;
 };
@@ -66,13 +89,16 @@ bool closest_primitive(RTCPointQueryFunctionArguments* args) {
 }
 
 void segment_bounds(const RTCBoundsFunctionArguments* args) {
-  const float* b = static_cast<const float*>(args->geometryUserPtr) + 6 * args->primID;
+  const auto* boxes = static_cast<const float*>(args->geometryUserPtr);
+  tsan_acquire(boxes_handed_over(boxes));
+  const float* b = boxes + 6 * args->primID;
   args->bounds_o->lower_x = b[0];
   args->bounds_o->lower_y = b[1];
   args->bounds_o->lower_z = b[2];
   args->bounds_o->upper_x = b[3];
   args->bounds_o->upper_y = b[4];
   args->bounds_o->upper_z = b[5];
+  tsan_release(build_finished(boxes));
 }
 
 void throw_on_error(RTCDevice device, const char* what) {
@@ -200,7 +226,9 @@ void SurfaceIndex::index_boundary(const std::vector<int32_t>& faces, const EdgeB
     rtcCommitGeometry(user);
     rtcAttachGeometry(embree_->segments, user);
     rtcReleaseGeometry(user);
+    tsan_release(boxes_handed_over(embree_->segment_bounds.data()));
     rtcCommitScene(embree_->segments);
+    tsan_acquire(build_finished(embree_->segment_bounds.data()));
     throw_on_error(dev, "building the boundary BVH");
   }
 }
