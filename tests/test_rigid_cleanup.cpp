@@ -235,6 +235,85 @@ TEST_CASE("cluster collapse: a regular lattice's triangle is refused bit-identic
   CHECK(unchanged.same_as(b.mesh));
 }
 
+namespace {
+
+// A closed octahedron around the origin (x+, y+, x-, y- around the equator,
+// then the top and the bottom), its top pulled toward x+: the edge between
+// them is short and its triangles thin.
+FlatMesh octahedron_with_top_near_x() {
+  FlatMesh f;
+  f.add_vertex(1, 0, 0);
+  f.add_vertex(0, 1, 0);
+  f.add_vertex(-1, 0, 0);
+  f.add_vertex(0, -1, 0);
+  f.add_vertex(0.9, 0.05, 0.25);  // 4: the top
+  f.add_vertex(0, 0, -1);         // 5: the bottom
+  for (int32_t i = 0; i < 4; ++i) {
+    f.add_face(i, (i + 1) % 4, 4);
+    f.add_face((i + 1) % 4, i, 5);
+  }
+  return f;
+}
+
+// The regular octahedron with its top split in two vertices 0.04 apart
+// along x: seven vertices, ten triangles.
+FlatMesh octahedron_with_split_top() {
+  FlatMesh f;
+  f.add_vertex(1, 0, 0);
+  f.add_vertex(0, 1, 0);
+  f.add_vertex(-1, 0, 0);
+  f.add_vertex(0, -1, 0);
+  f.add_vertex(0.02, 0, 1);   // 4: takes the triangles on x+ y+ and y+ x-
+  f.add_vertex(-0.02, 0, 1);  // 5: those on x- y- and y- x+
+  f.add_vertex(0, 0, -1);     // 6: the bottom
+  for (int32_t i = 0; i < 4; ++i) f.add_face((i + 1) % 4, i, 6);
+  f.add_face(0, 1, 4);
+  f.add_face(1, 2, 4);
+  f.add_face(2, 5, 4);
+  f.add_face(2, 3, 5);
+  f.add_face(3, 0, 5);
+  f.add_face(0, 4, 5);
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("short-edge collapse: a small closed component never shrinks to a bipyramid or a tetrahedron",
+          "[cleanup]") {
+  // Marching cubes makes such components (an octahedron around a lone grid
+  // corner inside the surface); shrunk to four or five vertices, they kept
+  // obtuse triangles that nothing else could clear on generated gyroids.
+  // Every crease of so small a closed surface is sharp, so the fold and
+  // crease bounds alone refuse most collapses there; lifted here, the
+  // refusal is the rule's (with the rule off, the octahedron's collapses
+  // below are taken).
+  auto without_fold_and_crease_bounds = [](Bench& b) {
+    b.bounds.fold_angle = 170;
+    b.bounds.crease_angle = 170;
+    b.bounds.finalize();
+  };
+  SECTION("an octahedron's short edge and its triangles are refused, bit-identically") {
+    Bench b(octahedron_with_top_near_x());
+    without_fold_and_crease_bounds(b);
+    const test::Snapshot unchanged(b.mesh);
+    auto ctx = b.context();
+    const int32_t three[3] = {4, 0, 1};
+    CHECK(collapse_cluster(ctx, three, 3) < 0);
+    CHECK(collapse_short_edge(ctx, 4, 0) < 0);
+    CHECK(unchanged.same_as(b.mesh));
+  }
+  SECTION("seven vertices may become the octahedron") {
+    Bench b(octahedron_with_split_top());
+    without_fold_and_crease_bounds(b);
+    auto ctx = b.context();
+    REQUIRE(collapse_short_edge(ctx, 4, 5) >= 0);
+    CHECK(check_corner_mesh(b.mesh).empty());
+    CHECK(b.mesh.live_vertices() == 6);
+    CHECK(b.mesh.live_faces() == 8);
+    CHECK(test::measure_angles(b.mesh, b.bounds.cos_max).bad == 0);
+  }
+}
+
 TEST_CASE("short-edge collapse: an edge whose collapse would make things worse is refused", "[cleanup]") {
   // In the regular lattice any collapse leaves a vertex with eight
   // neighbours and angles far from 60 degrees: worse, never better.
