@@ -24,26 +24,6 @@ std::array<int32_t, 2> sliver_edge(const CornerMesh& mesh, int32_t t, double sli
   return {u, w};
 }
 
-namespace {
-
-// True when the ring's vertices have no neighbour but one another and the
-// cluster: the void and its ring are a whole closed component.
-bool ring_closes_component(const CornerMesh& mesh, const VoidRegion& region) {
-  thread_local std::vector<int32_t> corners;
-  auto in_void = [&](int32_t v) {
-    return std::find(region.ring.begin(), region.ring.end(), v) != region.ring.end() ||
-           std::find(region.interior.begin(), region.interior.end(), v) != region.interior.end();
-  };
-  for (int32_t r : region.ring) {
-    mesh.corners_around(r, corners);
-    for (int32_t c : corners)
-      if (!in_void(mesh.V[CornerMesh::next(c)]) || !in_void(mesh.V[CornerMesh::prev(c)])) return false;
-  }
-  return true;
-}
-
-}  // namespace
-
 int32_t collapse_cluster(OperatorContext& ctx, const int32_t* cluster, int count) {
   CornerMesh& mesh = ctx.mesh;
   for (int i = 0; i < count; ++i)
@@ -62,13 +42,7 @@ int32_t collapse_cluster(OperatorContext& ctx, const int32_t* cluster, int count
   if (!build_closed_void(mesh, faces, region) || region.interior.size() != static_cast<std::size_t>(count) ||
       !region.closed)
     return -1;
-  // A small closed component (marching cubes makes an octahedron of 8
-  // triangles around a lone grid corner inside the surface) must not shrink
-  // to a tetrahedron or a triangular bipyramid: on generated gyroids the
-  // engine's moves of their 4 or 5 vertices on so small a surface piece
-  // never cleared an obtuse angle left there. Seen within the patch's reach
-  // only when the void and its ring are the whole component.
-  if (region.ring.size() + 1 < kSmallestClosedComponent && ring_closes_component(mesh, region)) return -1;
+  if (refill_shrinks_small_component(mesh, region)) return -1;
   const double cos_max = ctx.bounds.cos_max;
   StarQuality before;
   for (int32_t t : region.faces)

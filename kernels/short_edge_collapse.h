@@ -18,7 +18,6 @@
 // The two slivers go with it, so the smallest angle usually rises.
 #pragma once
 #include <array>
-#include <cstddef>
 #include <cstdint>
 
 #include "kernels/operator.h"
@@ -39,10 +38,8 @@ int32_t collapse_short_edge(OperatorContext& ctx, int32_t u, int32_t w);
 // of the input surface's normal near it (the removed triangles there are
 // needles, whose normals say little). Reads and writes within two edges
 // of the cluster.
-// Refused (-1) where the void and its ring are a whole closed component and
-// the collapse would leave it fewer than kSmallestClosedComponent vertices
-// (a tetrahedron or a triangular bipyramid).
-constexpr std::size_t kSmallestClosedComponent = 6;
+// Refused (-1) where it would shrink a small closed component to a
+// tetrahedron or a triangular bipyramid (refill_shrinks_small_component).
 int32_t collapse_cluster(OperatorContext& ctx, const int32_t* cluster, int count);
 
 // Where a pair will not collapse because a third vertex lies as close, as

@@ -169,6 +169,23 @@ bool build_boundary_fan(const CornerMesh& mesh, int32_t v, VoidRegion& out) {
   return true;
 }
 
+bool refill_shrinks_small_component(const CornerMesh& mesh, const VoidRegion& region) {
+  if (!region.closed || region.ring.size() + 1 >= kSmallestClosedComponent) return false;
+  // The whole component when the ring's vertices have no neighbour outside
+  // the ring and the removed vertices (read: two edges from those).
+  thread_local std::vector<int32_t> corners;
+  auto in_void = [&](int32_t v) {
+    return std::find(region.ring.begin(), region.ring.end(), v) != region.ring.end() ||
+           std::find(region.interior.begin(), region.interior.end(), v) != region.interior.end();
+  };
+  for (int32_t r : region.ring) {
+    mesh.corners_around(r, corners);
+    for (int32_t c : corners)
+      if (!in_void(mesh.V[CornerMesh::next(c)]) || !in_void(mesh.V[CornerMesh::prev(c)])) return false;
+  }
+  return true;
+}
+
 int32_t refill_void(CornerMesh& mesh, const VoidRegion& region, Vec3 p, SlotAllocator& slots) {
   for (int32_t t : region.faces) slots.release_face(t);
   for (int32_t v : region.interior) slots.release_vertex(v);

@@ -8,6 +8,7 @@
 // the ring is a path and p must lie on the boundary polyline.
 #pragma once
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -47,6 +48,16 @@ bool build_star_void(const CornerMesh& mesh, int32_t v, VoidRegion& out);
 
 // The open fan of a mesh-boundary vertex v; false when v is not on the boundary.
 bool build_boundary_fan(const CornerMesh& mesh, int32_t v, VoidRegion& out);
+
+// Marching cubes makes closed components of a few triangles (an octahedron
+// of 8 around a lone grid corner inside the surface). Shrunk to a
+// tetrahedron or a triangular bipyramid, one kept obtuse triangles that no
+// operator cleared on generated gyroids. So a re-fill from one vertex that
+// would leave a component fewer than this many vertices is refused where
+// it can be seen within an operator's reach: where the void and its ring
+// are the whole component.
+constexpr std::size_t kSmallestClosedComponent = 6;
+bool refill_shrinks_small_component(const CornerMesh& mesh, const VoidRegion& region);
 
 // Replaces the void's triangles by the fan (ring[i], ring[i+1], p); returns
 // the new vertex. Slots come from `slots` (the removed ones first).
