@@ -46,7 +46,9 @@ bool eject_edge(OperatorContext& ctx, int32_t u, int32_t v, AcceptMode mode, Ran
   thread_local std::vector<int32_t> faces;  // scratch
   thread_local VoidRegion region;
   edge_star(mesh, u, v, faces);
-  if (!build_closed_void(mesh, faces, region) || region.interior.size() != 2) return false;
+  if (!build_closed_void(mesh, faces, region) || region.interior.size() != 2 ||
+      refill_shrinks_small_component(mesh, region))
+    return false;
   return resample_closed_void(ctx, region, mode, rng);
 }
 

@@ -292,14 +292,16 @@ TEST_CASE("short-edge collapse: a small closed component never shrinks to a bipy
     b.bounds.crease_angle = 170;
     b.bounds.finalize();
   };
-  SECTION("an octahedron's short edge and its triangles are refused, bit-identically") {
+  SECTION("an octahedron's short edge and its triangles are refused, bit-identically (also by the ejection)") {
     Bench b(octahedron_with_top_near_x());
     without_fold_and_crease_bounds(b);
     const test::Snapshot unchanged(b.mesh);
     auto ctx = b.context();
+    RandomStream rng(1, 0);
+    CHECK_FALSE(eject_edge(ctx, 4, 0, AcceptMode::Improving, rng));
     const int32_t three[3] = {4, 0, 1};
     CHECK(collapse_cluster(ctx, three, 3) < 0);
-    CHECK(collapse_short_edge(ctx, 4, 0) < 0);
+    CHECK(collapse_short_edge(ctx, 4, 0) < 0);  // the ejection asks the same
     CHECK(unchanged.same_as(b.mesh));
   }
   SECTION("seven vertices may become the octahedron") {
