@@ -298,10 +298,10 @@ TEST_CASE("short-edge collapse: a small closed component never shrinks to a bipy
     const test::Snapshot unchanged(b.mesh);
     auto ctx = b.context();
     RandomStream rng(1, 0);
-    CHECK_FALSE(eject_edge(ctx, 4, 0, AcceptMode::Improving, rng));
+    CHECK_FALSE(eject_edge(ctx, 4, 0, AcceptMode::Improving, rng));  // the ejection asks the same rule
     const int32_t three[3] = {4, 0, 1};
     CHECK(collapse_cluster(ctx, three, 3) < 0);
-    CHECK(collapse_short_edge(ctx, 4, 0) < 0);  // the ejection asks the same
+    CHECK(collapse_short_edge(ctx, 4, 0) < 0);
     CHECK(unchanged.same_as(b.mesh));
   }
   SECTION("seven vertices may become the octahedron") {
