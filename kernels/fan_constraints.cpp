@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "surface/surface_index.h"
+
 namespace ninety {
 
 namespace {
@@ -55,6 +57,13 @@ FanConstraints::FanConstraints(const CornerMesh& mesh, const VoidRegion& region,
     g.has_outer = region.outside[i] >= 0;
     g.outer = g.has_outer ? face_normal(mesh, CornerMesh::face_of(region.outside[i])) : Vec3{};
     g.old_crease_cos = g.has_outer ? dot(g.inner, g.outer) : 1.0;
+    if (g.has_outer && bounds.input_creases) {
+      const int32_t o = CornerMesh::face_of(region.outside[i]);
+      const Vec3 c = (1.0 / 3.0) * (position(mesh, mesh.V[3 * o]) + position(mesh, mesh.V[3 * o + 1]) +
+                                    position(mesh, mesh.V[3 * o + 2]));
+      const SurfaceIndex::Closest near = bounds.input_creases->closest_point(c);
+      g.outer_input = near.triangle >= 0 ? bounds.input_creases->triangle_normal(near.triangle) : g.outer;
+    }
     mean_normal_ = mean_normal_ + g.inner;
   }
   for (int32_t v : region.ring) sum = sum + position(mesh, v);
@@ -115,7 +124,11 @@ bool FanConstraints::faces_right(const RingEdge& g, Vec3 p) const {
   const double ln = norm(nrm);
   if (ln == 0) return false;
   if (dot(nrm, g.inner) < bounds_.cos_fold * ln) return false;
-  return !(g.has_outer && dot(nrm, g.outer) < std::min(g.old_crease_cos, bounds_.cos_crease) * ln);
+  if (!g.has_outer || dot(nrm, g.outer) >= std::min(g.old_crease_cos, bounds_.cos_crease) * ln) return true;
+  if (!bounds_.input_creases) return false;
+  const SurfaceIndex::Closest near = bounds_.input_creases->closest_point((1.0 / 3.0) * (g.a + g.b + p));
+  return near.triangle >= 0 &&
+         dot(nrm, g.outer) >= dot(bounds_.input_creases->triangle_normal(near.triangle), g.outer_input) * ln;
 }
 
 bool FanConstraints::keeps_orientation(Vec3 p) const {

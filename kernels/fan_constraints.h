@@ -19,12 +19,18 @@
 
 namespace ninety {
 
+class SurfaceIndex;
+
 struct AngleBounds {
   double max_angle = 90.0;  // degrees
   double min_angle = 0.0;   // degrees
   double margin = 1e-7;     // degrees kept inside both bounds
   double fold_angle = 40.0;   // new vs removed triangle normal, degrees
   double crease_angle = 60.0;  // new triangle vs outside neighbour, degrees
+  // When set, a new triangle may also be as sharp against its outside
+  // neighbour as the input surface is between their closest points (thin
+  // needles and small closed components are sharp in the input itself).
+  const SurfaceIndex* input_creases = nullptr;
 
   // Derived: cosines of the effective bounds.
   double cos_max = 0, cos_min = 1, cos_fold = 0, cos_crease = 0;
@@ -130,6 +136,7 @@ class FanConstraints {
   // normal on it, outer the normal of the triangle outside (if any).
   struct RingEdge {
     Vec3 a, b, e, inner, outer;
+    Vec3 outer_input;  // the input's normal nearest the outside triangle (with input_creases)
     double len = 0, len2 = 0, old_crease_cos = 1;
     bool has_outer = false;
   };

@@ -338,11 +338,14 @@ EffortPlan Remesher::plan_for(int effort) const {
   // so their wider voids (three times as many) wait one level more.
   plan.wide_pulls = effort >= 2;
   // Stuck triangles sit on sharp features more often than not: allow the new
-  // triangles to turn further from the removed ones (never a flip).
+  // triangles to turn further from the removed ones (never a flip), and at
+  // the top to be as sharp against a neighbour as the input itself is there
+  // (thin needles and gyroid saddles; AngleBounds::input_creases).
   plan.bounds = bounds_;
   if (effort >= 3) {
     plan.bounds.fold_angle = effort >= 8 ? 80.0 : 65.0;
     plan.bounds.crease_angle = effort >= 8 ? 85.0 : 75.0;
+    if (effort >= 8) plan.bounds.input_creases = surface_.get();
     plan.bounds.finalize();
   }
   return plan;
