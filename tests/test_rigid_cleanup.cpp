@@ -404,8 +404,8 @@ TEST_CASE("engine: at the top effort a new triangle may be as sharp as the input
   // A 30k marching-cubes gyroid clipped to a ball (ninety gen gyroid --size
   // 30000 --seed 3) at engine seed 5, the default schedule: with creases
   // bounded by the effort's 85 degrees or what they were, one triangle kept
-  // 103 degrees through 100 passes on its saddle, where the input itself is
-  // sharper than that; with the input's own creases allowed it goes.
+  // 103 degrees through 100 passes; with the input's own creases allowed
+  // it goes.
   RemeshOptions options;
   options.quiet = true;
   options.threads = 1;
