@@ -6,10 +6,12 @@
 #include <filesystem>
 
 #include "engine/remesher.h"
+#include "generate/implicit_shapes.h"
 #include "io/read_mesh.h"
 #include "io/write_mesh.h"
 #include "quality/contract_check.h"
 #include "quality/mesh_validation.h"
+#include "rl/schedule_factory.h"
 #include "test_support.h"
 
 using namespace ninety;
@@ -73,6 +75,27 @@ TEST_CASE("e2e: dataset meshes (../shared/data/meshimp)", "[e2e][dataset]") {
     }
     SECTION(name) { remesh_and_check(path, ".obj"); }
   }
+}
+
+TEST_CASE("engine: at the top effort a new triangle may be as sharp as the input is there", "[engine]") {
+  // A 30k marching-cubes gyroid clipped to a ball (ninety gen gyroid --size
+  // 30000 --seed 3) at engine seed 5, the default schedule: with creases
+  // bounded by the effort's 85 degrees or what they were, one triangle kept
+  // 103 degrees through 100 passes; with the input's own creases allowed
+  // (AngleBounds::input_creases) it goes, and the contract holds.
+  RemeshOptions options;
+  options.quiet = true;
+  options.threads = 1;
+  options.seed = 5;
+  const FlatMesh input = generate::shape_by_triangle_count(generate::Shape::GyroidBall, 30000, 3);
+  Remesher remesher(input, options);
+  const auto schedule = rl::make_schedule("hybrid", options.seed);
+  const RemeshReport report = remesher.run(*schedule);
+  CHECK(report.out.obtuse == 0);
+  CHECK(report.passes < 40);
+  const ContractCheck check = check_contract(input, remesher.result());
+  for (const auto& v : check.violations) INFO(v);
+  CHECK(check.ok);
 }
 
 TEST_CASE("engine: on_progress reports within every pass and ends at the pass's counts", "[e2e]") {

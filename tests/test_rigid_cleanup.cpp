@@ -18,7 +18,6 @@
 #include "kernels/valence_raising_flip.h"
 #include "mesh/corner_mesh_integrity.h"
 #include "operator_bench.h"
-#include "rl/schedule_factory.h"
 #include "test_support.h"
 
 using namespace ninety;
@@ -398,24 +397,6 @@ TEST_CASE("clean-up: every committed collapse and flip keeps the contract on a m
   CHECK(flips > 0);
   CHECK(now.bad < start.bad);
   CHECK(now.min_angle > start.min_angle);  // the slivers went
-}
-
-TEST_CASE("engine: at the top effort a new triangle may be as sharp as the input is there", "[cleanup][engine]") {
-  // A 30k marching-cubes gyroid clipped to a ball (ninety gen gyroid --size
-  // 30000 --seed 3) at engine seed 5, the default schedule: with creases
-  // bounded by the effort's 85 degrees or what they were, one triangle kept
-  // 103 degrees through 100 passes; with the input's own creases allowed
-  // it goes.
-  RemeshOptions options;
-  options.quiet = true;
-  options.threads = 1;
-  options.seed = 5;
-  const FlatMesh input = generate::shape_by_triangle_count(generate::Shape::GyroidBall, 30000, 3);
-  Remesher remesher(input, options);
-  const auto schedule = rl::make_schedule("hybrid", options.seed);
-  const RemeshReport report = remesher.run(*schedule);
-  CHECK(report.out.obtuse == 0);
-  CHECK(report.passes < 40);
 }
 
 TEST_CASE("engine: the first pass opens with the clean-up, reported once", "[cleanup][e2e]") {
