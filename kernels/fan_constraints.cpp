@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "surface/surface_index.h"
 
@@ -61,8 +62,7 @@ FanConstraints::FanConstraints(const CornerMesh& mesh, const VoidRegion& region,
       const int32_t o = CornerMesh::face_of(region.outside[i]);
       const Vec3 c = (1.0 / 3.0) * (position(mesh, mesh.V[3 * o]) + position(mesh, mesh.V[3 * o + 1]) +
                                     position(mesh, mesh.V[3 * o + 2]));
-      const SurfaceIndex::Closest near = bounds.input_creases->closest_point(c);
-      g.outer_input = near.triangle >= 0 ? bounds.input_creases->triangle_normal(near.triangle) : g.outer;
+      g.outer_input = bounds.input_creases->normal_near(c).value_or(g.outer);
     }
     mean_normal_ = mean_normal_ + g.inner;
   }
@@ -126,9 +126,8 @@ bool FanConstraints::faces_right(const RingEdge& g, Vec3 p) const {
   if (dot(nrm, g.inner) < bounds_.cos_fold * ln) return false;
   if (!g.has_outer || dot(nrm, g.outer) >= std::min(g.old_crease_cos, bounds_.cos_crease) * ln) return true;
   if (!bounds_.input_creases) return false;
-  const SurfaceIndex::Closest near = bounds_.input_creases->closest_point((1.0 / 3.0) * (g.a + g.b + p));
-  return near.triangle >= 0 &&
-         dot(nrm, g.outer) >= dot(bounds_.input_creases->triangle_normal(near.triangle), g.outer_input) * ln;
+  const std::optional<Vec3> input = bounds_.input_creases->normal_near((1.0 / 3.0) * (g.a + g.b + p));
+  return input && dot(nrm, g.outer) >= dot(*input, g.outer_input) * ln;
 }
 
 bool FanConstraints::keeps_orientation(Vec3 p) const {

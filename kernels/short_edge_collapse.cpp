@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "kernels/centroid_smoothing.h"
@@ -62,10 +63,8 @@ int32_t collapse_cluster(OperatorContext& ctx, const int32_t* cluster, int count
       const Vec3 a = ring[static_cast<std::size_t>(i)], b = ring[static_cast<std::size_t>(region.ring_next(i))];
       const Vec3 n = cross(b - a, p - a);
       const double length = norm(n);
-      const SurfaceIndex::Closest near = ctx.surface.closest_point((1.0 / 3.0) * (a + b + p));
-      if (!(length > 0) || near.triangle < 0 ||
-          dot(n, ctx.surface.triangle_normal(near.triangle)) < ctx.bounds.cos_fold * length)
-        return false;
+      const std::optional<Vec3> input = ctx.surface.normal_near((1.0 / 3.0) * (a + b + p));
+      if (!(length > 0) || !input || dot(n, *input) < ctx.bounds.cos_fold * length) return false;
     }
     return true;
   };

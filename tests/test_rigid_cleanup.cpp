@@ -237,15 +237,21 @@ TEST_CASE("cluster collapse: a regular lattice's triangle is refused bit-identic
 
 namespace {
 
-// A closed octahedron around the origin (x+, y+, x-, y- around the equator,
-// then the top and the bottom), its top pulled toward x+: the edge between
-// them is short and its triangles thin.
-FlatMesh octahedron_with_top_near_x() {
+// The equator of the octahedra below: vertices 0-3 at x+, y+, x-, y-.
+FlatMesh octahedron_equator() {
   FlatMesh f;
   f.add_vertex(1, 0, 0);
   f.add_vertex(0, 1, 0);
   f.add_vertex(-1, 0, 0);
   f.add_vertex(0, -1, 0);
+  return f;
+}
+
+// A closed octahedron around the origin (the equator, then the top and the
+// bottom), its top pulled toward x+: the edge between them is short and its
+// triangles thin.
+FlatMesh octahedron_with_top_near_x() {
+  FlatMesh f = octahedron_equator();
   f.add_vertex(0.9, 0.05, 0.25);  // 4: the top
   f.add_vertex(0, 0, -1);         // 5: the bottom
   for (int32_t i = 0; i < 4; ++i) {
@@ -258,11 +264,7 @@ FlatMesh octahedron_with_top_near_x() {
 // The regular octahedron with its top split in two vertices 0.04 apart
 // along x: seven vertices, ten triangles.
 FlatMesh octahedron_with_split_top() {
-  FlatMesh f;
-  f.add_vertex(1, 0, 0);
-  f.add_vertex(0, 1, 0);
-  f.add_vertex(-1, 0, 0);
-  f.add_vertex(0, -1, 0);
+  FlatMesh f = octahedron_equator();
   f.add_vertex(0.02, 0, 1);   // 4: takes the triangles on x+ y+ and y+ x-
   f.add_vertex(-0.02, 0, 1);  // 5: those on x- y- and y- x+
   f.add_vertex(0, 0, -1);     // 6: the bottom

@@ -272,6 +272,12 @@ SurfaceIndex::Closest SurfaceIndex::closest_point(Vec3 p, double within) const {
   return cq.best;
 }
 
+std::optional<Vec3> SurfaceIndex::normal_near(Vec3 p) const {
+  const Closest near = closest_point(p);
+  if (near.triangle < 0) return std::nullopt;
+  return triangle_normal(near.triangle);
+}
+
 double SurfaceIndex::distance_to_boundary(Vec3 p) const {
   double best = std::numeric_limits<double>::infinity();
   const std::size_t ns = boundary_segments_.size() / 2;

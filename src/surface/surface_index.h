@@ -6,6 +6,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "mesh/edge_buckets.h"
@@ -46,6 +47,8 @@ class SurfaceIndex {
   // `within` of p (a mesh vertex, say): the search starts from that ball
   // instead of the whole surface. The same result as closest_point(p).
   Closest closest_point(Vec3 p, double within) const;
+  // The normal of the input triangle closest to p (none on an empty surface).
+  std::optional<Vec3> normal_near(Vec3 p) const;
   // Distance from p to the input boundary polyline (infinity without boundary).
   double distance_to_boundary(Vec3 p) const;
 
