@@ -69,7 +69,7 @@ bool assist_vertex(OperatorContext& ctx, int32_t v, const std::vector<int32_t>& 
   const Vec3 pv = position(mesh, v);
   for (int32_t k : corners) {
     const int32_t r = mesh.V[CornerMesh::next(k)];
-    if (mesh.is_boundary_vertex(r)) continue;
+    if (mesh.is_boundary_or_pinned(r)) continue;
     const Vec3 pr = position(mesh, r);
     // Random moves of r, from a tenth of its mean edge up to a half: the
     // room v needs may be small, or r may sit far too close to v.
@@ -96,7 +96,7 @@ bool assisted_relocation(OperatorContext& ctx, int32_t t, int tries_per_neighbou
   const double cos_bad = cos_degrees(ctx.bounds.max_angle);
   std::vector<int32_t> watched;
   for (const int32_t v : vertices_worst_first(mesh, t)) {
-    if (mesh.is_boundary_vertex(v)) continue;
+    if (mesh.is_boundary_or_pinned(v)) continue;
     faces_near_vertex(mesh, v, watched);
     if (assist_vertex(ctx, v, watched, bad_among(mesh, watched, cos_bad), tries_per_neighbour, rng)) return true;
   }

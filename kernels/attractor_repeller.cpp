@@ -61,7 +61,7 @@ std::vector<SavedPosition> move_ring(OperatorContext& ctx, const VoidRegion& reg
   for (int32_t b : region.ring) center = center + position(mesh, b);
   center = (1.0 / static_cast<double>(region.ring.size())) * center;
   for (int32_t b : region.ring) {
-    if (mesh.is_boundary_vertex(b)) continue;
+    if (mesh.is_boundary_or_pinned(b)) continue;
     const Vec3 pb = position(mesh, b);
     const double old_d = norm(pb - center);
     const Vec3 target = pb + toward * (center - pb);
@@ -114,7 +114,7 @@ bool pull_ring_then(OperatorContext& ctx, int32_t t, const VoidRegion& region, d
 
 bool attractor_eject(OperatorContext& ctx, int32_t t, int32_t u, int32_t v, RandomStream& rng) {
   CornerMesh& mesh = ctx.mesh;
-  if (mesh.is_boundary_vertex(u) || mesh.is_boundary_vertex(v)) return false;
+  if (mesh.is_boundary_or_pinned(u) || mesh.is_boundary_or_pinned(v)) return false;
   std::vector<int32_t> faces;
   edge_star(mesh, u, v, faces);
   VoidRegion region;

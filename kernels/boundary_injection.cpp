@@ -15,6 +15,9 @@ namespace ninety {
 bool inject_on_boundary(OperatorContext& ctx, const std::vector<int32_t>& faces, int32_t a, int32_t b,
                         AcceptMode mode, RandomStream& rng) {
   CornerMesh& mesh = ctx.mesh;
+  // A seam of the repair (both ends pinned) is shared with another sheet,
+  // which would not get the new vertex.
+  if (mesh.is_pinned(a) && mesh.is_pinned(b)) return false;
   VoidRegion region;
   if (!build_closed_void(mesh, faces, region) || !region.interior.empty()) return false;
   const int32_t k = static_cast<int32_t>(region.ring.size());

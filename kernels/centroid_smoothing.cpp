@@ -102,7 +102,7 @@ bool would_fail_again(const CornerMesh& mesh, int32_t v, const VoidRegion& regio
 
 bool smooth_toward_centroid(OperatorContext& ctx, int32_t v, SmoothingStamps* stamps) {
   CornerMesh& mesh = ctx.mesh;
-  if (mesh.is_boundary_vertex(v)) return false;
+  if (mesh.is_boundary_or_pinned(v)) return false;
   thread_local VoidRegion region;  // scratch: a move is a microsecond or two
   if (!build_star_void(mesh, v, region) || region.interior.size() != 1) return false;
   if (stamps) {

@@ -300,7 +300,7 @@ std::vector<int32_t> movable_around(const CornerMesh& mesh, int32_t v, int depth
       mesh.corners_around(out[i], corners);
       for (int32_t c : corners) {
         const int32_t w = mesh.V[CornerMesh::next(c)];
-        if (mesh.is_boundary_vertex(w) || std::find(out.begin(), out.end(), w) != out.end()) continue;
+        if (mesh.is_boundary_or_pinned(w) || std::find(out.begin(), out.end(), w) != out.end()) continue;
         out.push_back(w);
       }
     }
@@ -409,7 +409,7 @@ bool joint_relocation(OperatorContext& ctx, int32_t t, int depth, RandomStream& 
   CornerMesh& mesh = ctx.mesh;
   if (!mesh.face_alive(t)) return false;
   for (const int32_t v : vertices_worst_first(mesh, t)) {
-    if (mesh.is_boundary_vertex(v)) continue;
+    if (mesh.is_boundary_or_pinned(v)) continue;
     if (joint_vertex(ctx, v, depth, rng)) return true;
   }
   return false;

@@ -109,6 +109,7 @@ bool relocate_boundary_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, 
 bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStream& rng,
                      const Preference& preference, double near_first) {
   CornerMesh& mesh = ctx.mesh;
+  if (mesh.is_pinned(v)) return false;
   if (mesh.is_boundary_vertex(v)) return relocate_boundary_vertex(ctx, v, mode, rng, preference);
   // Scratch kept per thread (a relocation never runs inside another one):
   // an attempt is a few microseconds, and these were a dozen allocations.
@@ -192,7 +193,7 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
 
 bool pull_vertex(OperatorContext& ctx, int32_t v, Vec3 target, const Preference& preference) {
   CornerMesh& mesh = ctx.mesh;
-  if (mesh.is_boundary_vertex(v)) return false;
+  if (mesh.is_boundary_or_pinned(v)) return false;
   thread_local VoidRegion region;  // scratch, as in relocate_vertex
   if (!interior_star_void(mesh, v, region)) return false;
   FanConstraints fan(mesh, region, ctx.bounds, AcceptMode::NonWorsening);

@@ -42,7 +42,7 @@ bool resample_closed_void(OperatorContext& ctx, const VoidRegion& region, Accept
 
 bool eject_edge(OperatorContext& ctx, int32_t u, int32_t v, AcceptMode mode, RandomStream& rng) {
   const CornerMesh& mesh = ctx.mesh;
-  if (mesh.is_boundary_vertex(u) || mesh.is_boundary_vertex(v)) return false;
+  if (mesh.is_boundary_or_pinned(u) || mesh.is_boundary_or_pinned(v)) return false;
   thread_local std::vector<int32_t> faces;  // scratch
   thread_local VoidRegion region;
   edge_star(mesh, u, v, faces);

@@ -27,7 +27,7 @@ int shake_neighbourhood(OperatorContext& ctx, int32_t t, int rings, RandomStream
   }
   int moved = 0;
   for (int32_t v : vertices) {
-    if (!mesh.vertex_alive(v) || mesh.is_boundary_vertex(v)) continue;
+    if (!mesh.vertex_alive(v) || mesh.is_boundary_or_pinned(v)) continue;
     // Aim at a random point around the vertex; the nearest acceptable wins.
     const Vec3 p = position(mesh, v);
     std::vector<int32_t> corners_v;

@@ -21,14 +21,14 @@ std::array<int32_t, 2> sliver_edge(const CornerMesh& mesh, int32_t t, double sli
   }
   if (!(largest_cos > std::cos(sliver_degrees * 3.14159265358979323846 / 180.0))) return {-1, -1};
   const int32_t u = mesh.V[3 * t + (smallest + 1) % 3], w = mesh.V[3 * t + (smallest + 2) % 3];
-  if (mesh.is_boundary_vertex(u) || mesh.is_boundary_vertex(w)) return {-1, -1};
+  if (mesh.is_boundary_or_pinned(u) || mesh.is_boundary_or_pinned(w)) return {-1, -1};
   return {u, w};
 }
 
 int32_t collapse_cluster(OperatorContext& ctx, const int32_t* cluster, int count) {
   CornerMesh& mesh = ctx.mesh;
   for (int i = 0; i < count; ++i)
-    if (mesh.is_boundary_vertex(cluster[i])) return -1;
+    if (mesh.is_boundary_or_pinned(cluster[i])) return -1;
   thread_local std::vector<int32_t> faces, star;
   thread_local VoidRegion region;
   // The cluster's stars, each triangle once (for a pair: edge_star's order).

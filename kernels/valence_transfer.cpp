@@ -185,7 +185,7 @@ class Transfer {
   bool settle(const std::vector<int32_t>& needy) {
     std::vector<int32_t> movable, corners;
     auto add = [&](int32_t u) {
-      if (!mesh_.is_boundary_vertex(u) && std::find(movable.begin(), movable.end(), u) == movable.end())
+      if (!mesh_.is_boundary_or_pinned(u) && std::find(movable.begin(), movable.end(), u) == movable.end())
         movable.push_back(u);
     };
     std::vector<int32_t> centres;

@@ -95,6 +95,18 @@ bool build_closed_void(const CornerMesh& mesh, const std::vector<int32_t>& faces
     }
   // A disk has F = k + 2n - 2 triangles.
   if (faces.size() != k + 2 * out.interior.size() - 2) return false;
+  for (int32_t v : out.interior)
+    if (mesh.is_pinned(v)) return false;
+  // Nor may an edge inside the void join two pinned vertices: it may be a
+  // seam of the repair, which the output keeps.
+  if (!mesh.pinned.empty())
+    for (int32_t t : faces)
+      for (int j = 0; j < 3; ++j) {
+        const int32_t o = mesh.O[3 * t + j];
+        if (o >= 0 && in_set(CornerMesh::face_of(o)) && mesh.is_pinned(mesh.V[CornerMesh::next(3 * t + j)]) &&
+            mesh.is_pinned(mesh.V[CornerMesh::prev(3 * t + j)]))
+          return false;
+      }
 
   // Each ring vertex keeps (its triangles - removed ones + 2): at least 3 inside the mesh.
   for (int32_t b : out.ring) {
@@ -108,6 +120,7 @@ bool build_closed_void(const CornerMesh& mesh, const std::vector<int32_t>& faces
 }
 
 bool build_star_void(const CornerMesh& mesh, int32_t v, VoidRegion& out) {
+  if (mesh.is_pinned(v)) return false;
   thread_local std::vector<int32_t> corners;  // scratch: no allocation per call
   mesh.corners_around(v, corners);
   out.faces.clear();
@@ -149,6 +162,7 @@ bool build_star_void(const CornerMesh& mesh, int32_t v, VoidRegion& out) {
 }
 
 bool build_boundary_fan(const CornerMesh& mesh, int32_t v, VoidRegion& out) {
+  if (mesh.is_pinned(v)) return false;
   std::vector<int32_t> corners;
   mesh.corners_around(v, corners);
   if (corners.empty() || mesh.O[CornerMesh::prev(corners.front())] >= 0) return false;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <utility>
 
 #include <tbb/blocked_range.h>
@@ -153,8 +154,12 @@ std::vector<int32_t> bad_face_slots(const CornerMesh& mesh, double max_angle) {
   return bad;
 }
 
-Remesher::Remesher(FlatMesh input, const RemeshOptions& options)
+Remesher::Remesher(FlatMesh input, const RemeshOptions& options) : Remesher(std::move(input), options, {}) {}
+
+Remesher::Remesher(FlatMesh input, const RemeshOptions& options, const std::vector<uint8_t>& pinned)
     : options_(options) {
+  if (!pinned.empty() && pinned.size() != input.num_vertices())
+    throw std::invalid_argument("Remesher: pinned needs one entry per input vertex");
   // More threads than cores is allowed (oversubscribed), e.g. to show that
   // the result does not depend on the thread count.
   if (options_.threads > tbb::info::default_concurrency())
@@ -185,6 +190,11 @@ Remesher::Remesher(FlatMesh input, const RemeshOptions& options)
     surface_->index_boundary(input.faces, buckets);
   });
   input = FlatMesh{};  // held by mesh_ and surface_ now
+  if (std::find(pinned.begin(), pinned.end(), uint8_t{1}) != pinned.end()) {
+    mesh_.pinned.assign(static_cast<std::size_t>(mesh_.vertex_slots()), 0);
+    for (std::size_t i = 0; i < pinned.size(); ++i)
+      if (pinned[i]) mesh_.pinned[static_cast<std::size_t>(input_order_.vertices[i])] = 1;
+  }
   start_ = std::chrono::steady_clock::now();
   boundary_.init(mesh_, *surface_);
   arena_->execute([&] { report_.in = summarize(mesh_, options_.max_angle); });
@@ -196,6 +206,15 @@ Remesher::Remesher(FlatMesh input, const RemeshOptions& options)
   state_.obtuse = state_.obtuse_initial = report_.in.obtuse;
   arena_->execute([&] { bad_faces_ = bad_face_slots(mesh_, bounds_.max_angle); });
   state_.vertices = report_.in.vertices;
+}
+
+std::vector<int32_t> Remesher::result_index_of_input_vertices() const {
+  // result() lists the live input vertices first, in the input's order.
+  std::vector<int32_t> index(input_order_.vertices.size(), -1);
+  int32_t next = 0;
+  for (std::size_t i = 0; i < index.size(); ++i)
+    if (mesh_.vertex_alive(input_order_.vertices[i])) index[i] = next++;
+  return index;
 }
 
 int64_t Remesher::count_bad() const {

@@ -87,6 +87,11 @@ class Remesher {
   // face). Taken by value and reordered in place: a caller done with its
   // mesh moves it in, and a huge mesh is not held twice.
   Remesher(FlatMesh input, const RemeshOptions& options);
+  // The same, where the input vertices with pinned[i] != 0 stay where they
+  // are and stay in the mesh (the seams and split vertices of a repaired
+  // mesh, see quality/mesh_repair.h); `pinned` has one entry per input
+  // vertex, or none.
+  Remesher(FlatMesh input, const RemeshOptions& options, const std::vector<uint8_t>& pinned);
 
   // One pass of `op` over every current bad triangle; with a chooser, of
   // the operator it picks per triangle.
@@ -116,6 +121,9 @@ class Remesher {
   // faces first, in the input's order, then the new ones. An input that
   // needed no change comes back as it was, less its isolated vertices.
   FlatMesh result() const { return mesh_.to_flat(&input_order_); }
+  // Per input vertex, its index in result(), or -1 where the run removed it
+  // (or it was isolated).
+  std::vector<int32_t> result_index_of_input_vertices() const;
   // A full scan; the passes keep the bad set instead (bad_faces_).
   int64_t count_bad() const;
   // The bad triangles as the passes track them (equal to count_bad()).

@@ -7,6 +7,7 @@
 // deleted vertices have vertex_corner[v] == -1; both are reused from free
 // lists, and compact() renumbers at the end. Nothing is a pointer.
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -20,6 +21,11 @@ class CornerMesh {
   std::vector<double> x, y, z;
   std::vector<int32_t> V, O;
   std::vector<int32_t> vertex_corner;  // one incident corner per vertex, -1 when dead
+  // 1 for a vertex no edit may move or remove (a repaired non-manifold
+  // vertex or seam end, see quality/mesh_repair.h); empty when none is.
+  // Slots past its end are not pinned; a pinned vertex never dies, so its
+  // slot is never reused.
+  std::vector<uint8_t> pinned;
 
   // Builds the corner table. The input must be an oriented manifold with
   // boundary (see validate_mesh); unreferenced vertices stay dead slots.
@@ -44,6 +50,9 @@ class CornerMesh {
   int32_t vertex_slots() const { return static_cast<int32_t>(x.size()); }
   bool face_alive(int32_t t) const { return V[3 * t] >= 0; }
   bool vertex_alive(int32_t v) const { return vertex_corner[v] >= 0; }
+  bool is_pinned(int32_t v) const {
+    return static_cast<std::size_t>(v) < pinned.size() && pinned[static_cast<std::size_t>(v)] != 0;
+  }
   int32_t live_faces() const { return live_faces_; }
   int32_t live_vertices() const { return live_vertices_; }
 
@@ -62,6 +71,9 @@ class CornerMesh {
   // first is the one whose edge to V[next(c)] is a boundary edge.
   void corners_around(int32_t v, std::vector<int32_t>& out) const;
   bool is_boundary_vertex(int32_t v) const;
+  // The vertices only boundary moves may move: an interior edit (a
+  // relocation, a pull, a collapse) leaves these where they are.
+  bool is_boundary_or_pinned(int32_t v) const { return is_pinned(v) || is_boundary_vertex(v); }
   // Whether an edge joins u and w.
   bool joined(int32_t u, int32_t w) const;
   // The number of triangles at v, or `cap` when there are at least that many.

@@ -6,7 +6,11 @@
 #include <cstdio>
 #include <unordered_set>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
 #include "quality/angles.h"
+#include "quality/mesh_repair.h"
 #include "quality/mesh_stats.h"
 #include "surface/surface_index.h"
 
@@ -51,12 +55,42 @@ void boundary_turns(const FlatMesh& m, std::vector<int32_t>& vertex, std::vector
   }
 }
 
+// The largest distance from `from` to the surface `to` over its vertices,
+// side midpoints and face centroids (in parallel; a maximum, so the same
+// with any thread count).
+double sampled_distance(const FlatMesh& from, const SurfaceIndex& to) {
+  const std::size_t m = from.num_faces();
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, m, 4096), 0.0,
+      [&](const tbb::blocked_range<std::size_t>& r, double worst) {
+        for (std::size_t f = r.begin(); f < r.end(); ++f) {
+          const Vec3 a = vertex_of(from, from.faces[3 * f]), b = vertex_of(from, from.faces[3 * f + 1]),
+                     p = vertex_of(from, from.faces[3 * f + 2]);
+          for (const Vec3 q : {a, b, p, 0.5 * (a + b), 0.5 * (b + p), 0.5 * (p + a), (1.0 / 3.0) * (a + b + p)})
+            worst = std::max(worst, to.closest_point(q).distance);
+        }
+        return worst;
+      },
+      [](double x, double y) { return std::max(x, y); });
+}
+
 }  // namespace
 
-ContractCheck check_contract(const FlatMesh& input, const FlatMesh& output, const ContractBounds& bounds) {
+ContractCheck check_contract(const FlatMesh& raw_input, const FlatMesh& output, const ContractBounds& bounds) {
   ContractCheck c;
-  const MeshStats in = compute_stats(input, bounds.max_angle), out = compute_stats(output, bounds.max_angle);
-  const double min_bound = bounds.min_angle >= 0 ? bounds.min_angle : in.min_angle;
+  // The engine ran on the repaired input (quality/mesh_repair.h), and the
+  // output is judged against it: its floor, its surface, and its topology
+  // against the output's, split by the same rules (seams and pinched
+  // vertices are kept, so both split alike).
+  const RepairedMesh repaired_input = repair_mesh(raw_input, "input");
+  const RepairedMesh repaired_output = repair_mesh(output, "output");
+  const FlatMesh& input = repaired_input.mesh;
+  const MeshStats raw_in = compute_stats(raw_input, bounds.max_angle), raw_out = compute_stats(output, bounds.max_angle);
+  const MeshStats in = compute_stats(input, bounds.max_angle), out = compute_stats(repaired_output.mesh, bounds.max_angle);
+  c.repairs = repaired_input.counts;
+  const double min_bound = bounds.min_angle >= 0              ? bounds.min_angle
+                           : repaired_input.counts.any() ? repaired_input.min_angle
+                                                             : in.min_angle;
   char line[256];
 
   for (std::size_t f = 0; f < output.num_faces(); ++f) {
@@ -103,18 +137,24 @@ ContractCheck check_contract(const FlatMesh& input, const FlatMesh& output, cons
   same("components", static_cast<double>(in.components), static_cast<double>(out.components));
   same("genus", in.genus, out.genus);
   same("boundary loops", static_cast<double>(in.boundary_loops), static_cast<double>(out.boundary_loops));
-  if (out.non_manifold_edges || out.non_manifold_vertices || out.inconsistent_edges)
-    violate(c, "the output is not an oriented manifold");
-  if (out.isolated_vertices) violate(c, "the output has isolated vertices");
+  // No defect the input did not have; a clean input gives an oriented manifold.
+  if (raw_out.non_manifold_edges > raw_in.non_manifold_edges ||
+      raw_out.non_manifold_vertices > raw_in.non_manifold_vertices ||
+      raw_out.inconsistent_edges > 0 || repaired_output.counts.zero_area_faces > 0 ||
+      repaired_output.counts.duplicate_faces > 0)
+    violate(c, raw_in.non_manifold_edges || raw_in.non_manifold_vertices
+                   ? "the output has defects the input does not have"
+                   : "the output is not an oriented manifold");
+  if (raw_out.isolated_vertices) violate(c, "the output has isolated vertices");
 
   // Boundary: output boundary vertices on the input boundary; input corners kept.
   if (in.boundary_edges > 0) {
     std::vector<int32_t> verts;
     std::vector<double> turns;
-    boundary_turns(output, verts, turns);
+    boundary_turns(repaired_output.mesh, verts, turns);
     for (int32_t v : verts)
       c.max_boundary_distance =
-          std::max(c.max_boundary_distance, surface.distance_to_boundary(vertex_of(output, v)) / diag);
+          std::max(c.max_boundary_distance, surface.distance_to_boundary(vertex_of(repaired_output.mesh, v)) / diag);
     if (c.max_boundary_distance > bounds.distance_tolerance) {
       std::snprintf(line, sizeof line, "a boundary vertex lies %.3g diagonals from the input boundary",
                     c.max_boundary_distance);
@@ -133,7 +173,13 @@ ContractCheck check_contract(const FlatMesh& input, const FlatMesh& output, cons
       violate(c, line);
     }
   }
-  c.vertex_ratio = static_cast<double>(output.num_vertices()) / static_cast<double>(input.num_vertices());
+  c.max_reverse_distance = sampled_distance(input, SurfaceIndex(repaired_output.mesh)) / diag;
+  if (c.max_reverse_distance > bounds.reverse_distance_tolerance) {
+    std::snprintf(line, sizeof line, "a point of the input lies %.3g diagonals from the output (more than %.3g)",
+                  c.max_reverse_distance, bounds.reverse_distance_tolerance);
+    violate(c, line);
+  }
+  c.vertex_ratio = static_cast<double>(output.num_vertices()) / static_cast<double>(raw_input.num_vertices());
   return c;
 }
 
@@ -146,6 +192,8 @@ nlohmann::json contract_to_json(const ContractCheck& c) {
           {"faces_below_min_angle", c.below_min},
           {"max_distance_to_input", c.max_distance},
           {"max_boundary_distance", c.max_boundary_distance},
+          {"max_reverse_distance", c.max_reverse_distance},
+          {"repairs", repairs_to_json(c.repairs)},
           {"boundary_corners_missing", c.corners_missing},
           {"vertex_ratio", c.vertex_ratio}};
 }

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mesh/flat_mesh.h"
+#include "quality/mesh_repair.h"
 
 namespace ninety {
 
@@ -22,6 +23,11 @@ struct ContractCheck {
   int64_t above_max = 0, below_min = 0;
   double max_distance = 0;           // to the input surface, relative to its bbox diagonal
   double max_boundary_distance = 0;  // of output boundary vertices to the input boundary, relative
+  // Of the input (its vertices, side midpoints and face centroids) to the
+  // output surface, relative: how far the output strays; large where part
+  // of the surface was dropped.
+  double max_reverse_distance = 0;
+  RepairCounts repairs;  // what the repair of the input did (the engine ran on its result)
   int64_t corners_missing = 0;
   double vertex_ratio = 1;  // output / input vertices
 };
@@ -32,6 +38,10 @@ struct ContractBounds {
   double angle_tolerance = 1e-9;
   double distance_tolerance = 1e-6;  // relative to the bbox diagonal
   double corner_angle = 30.0;        // boundary turning angle that makes a corner
+  // Relative to the bbox diagonal: beyond it the output dropped part of the
+  // input. Loose, as sharp features are not kept yet (a coarse mesh's tips
+  // are cut by a few hundredths).
+  double reverse_distance_tolerance = 0.05;
 };
 
 ContractCheck check_contract(const FlatMesh& input, const FlatMesh& output, const ContractBounds& bounds = {});

@@ -113,6 +113,54 @@ double squared_norm_of_cross(double ax, double ay, double az, double bx, double 
   return cx * cx + cy * cy + cz * cz;
 }
 
+bool is_zero_area_face(const FlatMesh& mesh, std::size_t f, double area_floor) {
+  const std::size_t a = static_cast<std::size_t>(mesh.faces[3 * f]);
+  const std::size_t b = static_cast<std::size_t>(mesh.faces[3 * f + 1]);
+  const std::size_t c = static_cast<std::size_t>(mesh.faces[3 * f + 2]);
+  const double abx = mesh.x[b] - mesh.x[a], aby = mesh.y[b] - mesh.y[a],
+         abz = mesh.z[b] - mesh.z[a];
+  const double bcx = mesh.x[c] - mesh.x[b], bcy = mesh.y[c] - mesh.y[b],
+         bcz = mesh.z[c] - mesh.z[b];
+  const double cax = mesh.x[a] - mesh.x[c], cay = mesh.y[a] - mesh.y[c],
+         caz = mesh.z[a] - mesh.z[c];
+  const double at_a = squared_norm_of_cross(abx, aby, abz, cax, cay, caz);
+  const double at_b = squared_norm_of_cross(bcx, bcy, bcz, abx, aby, abz);
+  const double at_c = squared_norm_of_cross(cax, cay, caz, bcx, bcy, bcz);
+  const double area = 0.5 * std::sqrt(at_a);
+  return area <= area_floor || at_a == 0 || at_b == 0 || at_c == 0;
+}
+
+bool has_repeated_vertex(const FlatMesh& mesh, std::size_t f) {
+  const int32_t* c = &mesh.faces[3 * f];
+  return c[0] == c[1] || c[1] == c[2] || c[2] == c[0];
+}
+
+bool any_zero_area_face(const FlatMesh& mesh, double area_floor) {
+  std::atomic<bool> has_zero_area{false};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.num_faces(), 8192), [&](const tbb::blocked_range<std::size_t>& range) {
+    bool found = false;
+    for (std::size_t f = range.begin(); f < range.end() && !found; ++f) found = is_zero_area_face(mesh, f, area_floor);
+    if (found) has_zero_area = true;
+  });
+  return has_zero_area;
+}
+
+// A non-manifold or inconsistently oriented edge, or a pinched vertex.
+bool any_topology_problem(const FlatMesh& mesh, const VertexCorners& adjacency) {
+  std::atomic<bool> has_problem{false};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.num_vertices(), 8192), [&](const tbb::blocked_range<std::size_t>& range) {
+    bool found = false;
+    walk_vertex_stars_in(
+        mesh, adjacency, range.begin(), range.end(),
+        [&](int32_t, int32_t, const EdgeUse* uses, std::size_t count) {
+          found = found || count > 2 || (count == 2 && uses[0].forward == uses[1].forward);
+        },
+        [&](int32_t, std::size_t fans) { found = found || fans > 1; });
+    if (found) has_problem = true;
+  });
+  return has_problem;
+}
+
 // The first (lowest-numbered) face of each fan around vertex v, in
 // increasing order: faces at v belong to one fan when chained by edges at v.
 // For the message about a non-manifold vertex only, so it need not be fast.
@@ -150,8 +198,8 @@ void validate_mesh(const FlatMesh& mesh, const std::string& source) {
   validate_mesh(mesh, source, nullptr);
 }
 
-void validate_mesh(const FlatMesh& mesh, const std::string& source,
-                   const std::vector<int32_t>* face_lines) {
+void validate_mesh_meaning(const FlatMesh& mesh, const std::string& source,
+                           const std::vector<int32_t>* face_lines) {
   const Describer say(mesh, source, face_lines);
   const std::size_t n = mesh.num_vertices();
   if (mesh.y.size() != n || mesh.z.size() != n)
@@ -169,7 +217,6 @@ void validate_mesh(const FlatMesh& mesh, const std::string& source,
   not_finite.throw_if_any();
 
   Tally out_of_range("faces with out-of-range indices", kFacesAndVertices);
-  Tally repeated("faces with a repeated vertex", kFacesAndVertices);
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
     const int32_t* c = &mesh.faces[3 * f];
     for (int k = 0; k < 3; ++k)
@@ -180,41 +227,42 @@ void validate_mesh(const FlatMesh& mesh, const std::string& source,
         });
         break;
       }
-    if (c[0] == c[1] || c[1] == c[2] || c[2] == c[0])
-      repeated.add([&] { return say.at(f) + say.face(f) + ": repeated vertex"; });
   }
   out_of_range.throw_if_any();
+}
+
+bool mesh_has_defects(const FlatMesh& mesh) {
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f)
+    if (has_repeated_vertex(mesh, f)) return true;
+  if (any_zero_area_face(mesh, kZeroAreaRelative * squared_bbox_diagonal(mesh))) return true;
+  return any_topology_problem(mesh, build_vertex_corners(mesh));
+}
+
+double zero_area_floor(const FlatMesh& mesh) { return kZeroAreaRelative * squared_bbox_diagonal(mesh); }
+
+bool face_has_zero_area(const FlatMesh& mesh, std::size_t f, double area_floor) {
+  return is_zero_area_face(mesh, f, area_floor);
+}
+
+void validate_mesh(const FlatMesh& mesh, const std::string& source,
+                   const std::vector<int32_t>* face_lines) {
+  validate_mesh_meaning(mesh, source, face_lines);
+  const Describer say(mesh, source, face_lines);
+  Tally repeated("faces with a repeated vertex", kFacesAndVertices);
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f)
+    if (has_repeated_vertex(mesh, f)) repeated.add([&] { return say.at(f) + say.face(f) + ": repeated vertex"; });
   repeated.throw_if_any();
 
   // Zero area relative to the model's size: scale-free, so a millimetre
   // model and a kilometre model are judged alike. An angle of exactly 0
   // (two edges parallel in floating point) also counts, as it would break
   // every angle-based pass downstream; it shows as a zero cross product.
-  const double area_floor = kZeroAreaRelative * squared_bbox_diagonal(mesh);
-  auto zero_area_face = [&](std::size_t f) {
-    const std::size_t a = static_cast<std::size_t>(mesh.faces[3 * f]);
-    const std::size_t b = static_cast<std::size_t>(mesh.faces[3 * f + 1]);
-    const std::size_t c = static_cast<std::size_t>(mesh.faces[3 * f + 2]);
-    const double abx = mesh.x[b] - mesh.x[a], aby = mesh.y[b] - mesh.y[a],
-                 abz = mesh.z[b] - mesh.z[a];
-    const double bcx = mesh.x[c] - mesh.x[b], bcy = mesh.y[c] - mesh.y[b],
-                 bcz = mesh.z[c] - mesh.z[b];
-    const double cax = mesh.x[a] - mesh.x[c], cay = mesh.y[a] - mesh.y[c],
-                 caz = mesh.z[a] - mesh.z[c];
-    const double at_a = squared_norm_of_cross(abx, aby, abz, cax, cay, caz);
-    const double at_b = squared_norm_of_cross(bcx, bcy, bcz, abx, aby, abz);
-    const double at_c = squared_norm_of_cross(cax, cay, caz, bcx, bcy, bcz);
-    const double area = 0.5 * std::sqrt(at_a);
-    return area <= area_floor || at_a == 0 || at_b == 0 || at_c == 0;
-  };
+  const double area_floor = zero_area_floor(mesh);
+  auto zero_area_face = [&](std::size_t f) { return is_zero_area_face(mesh, f, area_floor); };
+
   // As for the stars below: confirmed in parallel, and only a mesh with
   // such a face is gone through again in order, to name the first ones.
-  std::atomic<bool> has_zero_area{false};
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.num_faces(), 8192), [&](const tbb::blocked_range<std::size_t>& range) {
-    bool found = false;
-    for (std::size_t f = range.begin(); f < range.end() && !found; ++f) found = zero_area_face(f);
-    if (found) has_zero_area = true;
-  });
+  const bool has_zero_area = any_zero_area_face(mesh, area_floor);
   Tally zero_area("zero-area faces", kFacesAndVertices);
   if (has_zero_area)
     for (std::size_t f = 0; f < mesh.num_faces(); ++f)
@@ -225,17 +273,7 @@ void validate_mesh(const FlatMesh& mesh, const std::string& source,
   // Nearly every mesh read is manifold and oriented: that is confirmed in
   // parallel, and only a mesh with a problem is walked again in order, to
   // name its first offenders.
-  std::atomic<bool> has_problem{false};
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const tbb::blocked_range<std::size_t>& range) {
-    bool found = false;
-    walk_vertex_stars_in(
-        mesh, adjacency, range.begin(), range.end(),
-        [&](int32_t, int32_t, const EdgeUse* uses, std::size_t count) {
-          found = found || count > 2 || (count == 2 && uses[0].forward == uses[1].forward);
-        },
-        [&](int32_t, std::size_t fans) { found = found || fans > 1; });
-    if (found) has_problem = true;
-  });
+  const bool has_problem = any_topology_problem(mesh, adjacency);
   if (!has_problem) return;
   Tally non_manifold_edges("non-manifold edges", kFacesAndVertices);
   Tally inconsistent_edges("inconsistently oriented edges", kFacesAndVertices);

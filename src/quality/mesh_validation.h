@@ -31,6 +31,23 @@ constexpr double kZeroAreaRelative = 1e-14;
 // plus small per-vertex sorts; fine for tens of millions of faces.
 void validate_mesh(const FlatMesh& mesh, const std::string& source);
 
+// Only the checks for what has no sensible meaning (no faces, coordinate
+// arrays of different lengths, NaN or infinite coordinates, indices out of
+// range), with the same messages: what the repair (mesh_repair.h) refuses.
+void validate_mesh_meaning(const FlatMesh& mesh, const std::string& source,
+                           const std::vector<int32_t>* face_lines = nullptr);
+
+// Whether validate_mesh would refuse a mesh that validate_mesh_meaning
+// accepts (a repeated vertex, a zero-area face, a non-manifold or
+// inconsistently oriented edge, a pinched vertex): the same scans in
+// parallel, without the messages.
+bool mesh_has_defects(const FlatMesh& mesh);
+
+// Faces of area at most this count as zero-area (kZeroAreaRelative times
+// the squared bounding-box diagonal), and the test itself.
+double zero_area_floor(const FlatMesh& mesh);
+bool face_has_zero_area(const FlatMesh& mesh, std::size_t f, double area_floor);
+
 // The same, where `face_lines` (from read_mesh, may be null) gives the source
 // line of each face, 0 when unknown: messages about a face then start
 // "<source>:<line>: " with the line of the face at fault (the one that makes

@@ -19,6 +19,7 @@
 #include "io/read_mesh.h"
 #include "io/write_mesh.h"
 #include "mesh/input_error.h"
+#include "quality/mesh_repair.h"
 #include "quality/mesh_validation.h"
 #include "report_json.h"
 #include "stop_signals.h"
@@ -48,7 +49,7 @@ int remesh_command(int argc, char** argv) {
   Arguments args(argc, argv, 2,
                  {"output", "max-angle", "min-angle", "seed", "max-passes", "time-limit", "report", "threads",
                   "darts", "schedule", "relax-after", "failures-per-effort", "smoothing-sweeps", "sliver-degrees"},
-                 {"quiet", "check"});
+                 {"quiet", "check", "strict"});
   if (args.positional().size() != 1) throw InputError("remesh needs exactly one input mesh (ninety remesh IN -o OUT)");
   const std::string in = args.positional()[0];
   const std::string out = args.text("output", "");
@@ -92,13 +93,21 @@ int remesh_command(int argc, char** argv) {
                                                          static_cast<std::size_t>(opt.threads));
   std::vector<int32_t> face_lines;
   FlatMesh input = read_mesh(in, &face_lines);
-  validate_mesh(input, in, &face_lines);
+  // --strict refuses every defect, naming the first; by default meaningful
+  // ones are repaired (quality/mesh_repair.h) and said.
+  if (args.has("strict")) validate_mesh(input, in, &face_lines);
+  RepairedMesh repaired = repair_mesh(std::move(input), in, &face_lines);
+  face_lines = {};
+  if (!opt.quiet && (repaired.counts.any() || repaired.counts.unreferenced_vertices > 0))
+    std::fprintf(stderr, "%s: repaired: %s\n", in.c_str(), repair_summary(repaired.counts).c_str());
+  // The default floor is the smallest angle of the faces with area.
+  if (opt.min_angle < 0 && repaired.counts.any()) opt.min_angle = repaired.min_angle;
 
   const auto started = std::chrono::steady_clock::now();
   auto seconds_since = [](std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   };
-  Remesher remesher(std::move(input), opt);
+  Remesher remesher(std::move(repaired.mesh), opt, repaired.pinned);
   remesher.should_stop = [] { return stop_requested(); };
   if (!opt.quiet)
     std::fprintf(stderr, "set up: %lld triangles, %lld obtuse  %8.2f s\n",
@@ -147,8 +156,12 @@ int remesh_command(int argc, char** argv) {
   };
   RemeshReport report = remesher.run(*schedule);
 
-  write_mesh(out, remesher.result());
-  if (!report_path.empty()) write_text_atomically(report_path, report_to_json(report).dump(2) + "\n");
+  write_mesh(out, weld_repaired(remesher.result(), remesher.result_index_of_input_vertices(), repaired));
+  if (!report_path.empty()) {
+    nlohmann::json json = report_to_json(report);
+    json["repairs"] = repairs_to_json(repaired.counts);
+    write_text_atomically(report_path, json.dump(2) + "\n");
+  }
   std::fprintf(stdout,
                "%s: %lld obtuse of %lld -> %lld of %lld, vertices %lld -> %lld, min angle %.4f -> %.4f, "
                "max angle %.4f -> %.4f, %d passes, %.2f s (%s)\n",
