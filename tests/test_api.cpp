@@ -275,11 +275,17 @@ TEST_CASE("api: bad input and options throw ninety::Error with the engine's mess
   nan.V[4] = std::nan("");
   CHECK_THROWS_AS(ninety::validate(nan.V, nan.F), ninety::Error);
 
-  // remesh validates first and leaves in-place arrays alone on error.
+  // With strict, remesh validates first and leaves in-place arrays alone
+  // on error; by default it reorients the flipped face and says so.
   Arrays before = flipped;
-  CHECK(error_of([&] { ninety::remesh(flipped.V, flipped.F); }) == inconsistent);
+  ninety::Options strict;
+  strict.strict = true;
+  CHECK(error_of([&] { ninety::remesh(flipped.V, flipped.F, strict); }) == inconsistent);
   CHECK(flipped.V == before.V);
   CHECK(flipped.F == before.F);
+  const ninety::Report repaired = ninety::remesh(flipped.V, flipped.F);
+  CHECK(repaired.repairs.at("reoriented_faces") == 1);
+  CHECK(ninety::check(oct.V, oct.F, flipped.V, flipped.F).ok);
 
   auto option_error = [&](auto set) {
     ninety::Options o;

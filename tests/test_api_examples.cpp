@@ -72,8 +72,10 @@ TEST_CASE("api: the C++ examples of docs/api.md run as documented", "[api]") {
   std::vector<std::int32_t> flipped = F;
   std::swap(flipped[0], flipped[1]);
   std::string message;
+  ninety::Options strict;
+  strict.strict = true;
   try {
-    ninety::remesh(V, flipped);
+    ninety::remesh(V, flipped, strict);
   } catch (const ninety::Error& e) {
     message = e.what();
   }

@@ -368,30 +368,31 @@ TEST_CASE("cli: infinite coordinate", "[cli]") {
   }
 }
 
-// Validation messages number faces and vertices from 1, and say so.
-TEST_CASE("cli: non-manifold edge", "[cli]") {
+// With --strict, every defect is refused; the validation messages number
+// faces and vertices from 1, and say so.
+TEST_CASE("cli: --strict: non-manifold edge", "[cli]") {
   Sandbox box;
   // Three triangles on the edge between vertices 1 and 2.
   box.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n");
-  expect_refused(box, "remesh bad.obj -o out.obj --quiet",
+  expect_refused(box, "remesh bad.obj -o out.obj --quiet --strict",
                  {"bad.obj", "edge (1, 2)", "3 faces (1, 2 and 3", "non-manifold edge", "numbered from 1"});
 }
 
-TEST_CASE("cli: inconsistent orientation", "[cli]") {
+TEST_CASE("cli: --strict: inconsistent orientation", "[cli]") {
   Sandbox box;
   // Both faces run 1 -> 2.
   box.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nf 1 2 3\nf 1 2 4\n");
   expect_refused(
-      box, "remesh bad.obj -o out.obj --quiet",
+      box, "remesh bad.obj -o out.obj --quiet --strict",
       {"bad.obj", "edge (1, 2)", "same direction", "faces 1 and 2", "inconsistent orientation", "numbered from 1"});
 }
 
-TEST_CASE("cli: non-manifold vertex", "[cli]") {
+TEST_CASE("cli: --strict: non-manifold vertex", "[cli]") {
   Sandbox box;
   // Two triangles touching only at vertex 1: a bow tie.
   box.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv -1 0 0\nv -1 -1 0\nf 1 2 3\nf 1 4 5\n");
   expect_refused(
-      box, "remesh bad.obj -o out.obj --quiet",
+      box, "remesh bad.obj -o out.obj --quiet --strict",
       {"bad.obj", "vertex 1 joins 2 separate fans", "faces 1 and 2", "non-manifold vertex", "numbered from 1"});
 }
 
@@ -411,11 +412,11 @@ TEST_CASE("cli: empty mesh", "[cli]") {
   }
 }
 
-TEST_CASE("cli: zero-area face", "[cli]") {
+TEST_CASE("cli: --strict: zero-area face", "[cli]") {
   Sandbox box;
   // Three collinear vertices.
   box.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
-  expect_refused(box, "remesh bad.obj -o out.obj --quiet",
+  expect_refused(box, "remesh bad.obj -o out.obj --quiet --strict",
                  {"bad.obj", "face 1 (vertices 1 2 3)", "zero area", "numbered from 1"});
 }
 

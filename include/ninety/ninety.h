@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -67,6 +68,11 @@ struct Options {
   // The clean-up before those sweeps collapses the short edge of every triangle
   // next to an obtuse one whose smallest angle is below this, 0..30 degrees (0: none).
   double sliver_degrees = 3.0;
+  // false: meaningful defects (non-manifold vertices and edges, zero-area,
+  // duplicate and flipped faces) are repaired by the documented rules
+  // (README, "Real meshes") and counted in Report::repairs; true: any
+  // defect is an Error, as validate() says.
+  bool strict = false;
   // Optional: called after every operator pass, on the calling thread.
   std::function<void(const PassInfo&)> on_pass;
   // Optional: called within every pass after each batch of up to 2^18
@@ -102,6 +108,9 @@ struct Report {
   std::int64_t smoothing_moves = 0;  // vertices moved by the centroid smoothing, all sweeps
   std::int64_t sliver_collapses = 0;  // short edges of slivers collapsed by the clean-up before it
   std::int64_t rigid_flips = 0;       // rigid vertices given a neighbour by that clean-up
+  // What the repair of the input did, by kind ("split_vertices",
+  // "non_manifold_edges", "duplicate_faces", ...; all kinds listed, 0 for none).
+  std::map<std::string, std::int64_t> repairs;
   bool done() const { return stop_reason == "non-obtuse"; }
 };
 
@@ -140,9 +149,9 @@ struct Contract {
 // --- Remeshing ---------------------------------------------------------------
 
 // Remeshes (V_in, F_in) into (V_out, F_out), which are overwritten and may not
-// alias the input. The input must be an oriented manifold triangle mesh with
-// finite coordinates and no zero-area face (checked; Error otherwise; isolated
-// vertices are allowed and dropped). nv and nf count vertices and faces.
+// alias the input. The input needs finite coordinates and indices in range
+// (Error otherwise); its other defects are repaired (Options::strict) and
+// isolated vertices dropped. nv and nf count vertices and faces.
 // The vertices the engine kept (moved or not) keep their relative input order
 // in V_out, and so do the faces it kept in F_out; an input that needs no
 // change comes back as it was (without its isolated vertices, if any).

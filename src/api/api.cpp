@@ -1,6 +1,6 @@
 // The public API (include/ninety/ninety.h) over the engine: converts the
 // libigl-style row-major arrays to FlatMesh and back, checks options with the
-// command line's ranges, validates the input with validate_mesh, runs the
+// command line's ranges, repairs the input (quality/mesh_repair.h; validate_mesh with strict), runs the
 // Remesher, and turns the engine's exceptions into ninety::Error.
 #include "ninety/ninety.h"
 
@@ -19,6 +19,7 @@
 #include "mesh/input_error.h"
 #include "quality/contract_check.h"
 #include "quality/mesh_stats.h"
+#include "quality/mesh_repair.h"
 #include "quality/mesh_validation.h"
 #include "rl/schedule_factory.h"
 
@@ -157,9 +158,12 @@ Report report(const RemeshReport& r) {
 Report run(FlatMesh input, const Options& options, std::vector<double>& V_out,
            std::vector<std::int32_t>& F_out) {
   const RemeshOptions opt = engine_options(options);
-  validate_mesh(input, kSource);
+  if (options.strict) validate_mesh(input, kSource);
+  RemeshOptions repaired_opt = opt;
+  RepairedMesh repaired = repair_mesh(std::move(input), kSource);
+  if (repaired_opt.min_angle < 0 && repaired.counts.any()) repaired_opt.min_angle = repaired.min_angle;
   const std::unique_ptr<Schedule> schedule = rl::make_schedule(options.schedule, opt.seed);
-  Remesher remesher(std::move(input), opt);
+  Remesher remesher(std::move(repaired.mesh), repaired_opt, repaired.pinned);
   if (options.on_pass)
     remesher.on_pass = [&](const PassResult& pass, const ScheduleState& state) {
       PassInfo info;
@@ -184,8 +188,10 @@ Report run(FlatMesh input, const Options& options, std::vector<double>& V_out,
     };
   if (options.should_stop) remesher.should_stop = options.should_stop;
   const RemeshReport r = remesher.run(*schedule);
-  from_flat(remesher.result(), V_out, F_out);
-  return report(r);
+  from_flat(weld_repaired(remesher.result(), remesher.result_index_of_input_vertices(), repaired), V_out, F_out);
+  Report out = report(r);
+  for (const auto& [name, count] : repair_counts_by_name(repaired.counts)) out.repairs[name] = count;
+  return out;
 }
 
 Stats stats_of(const MeshStats& s) {

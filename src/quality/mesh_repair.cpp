@@ -414,7 +414,7 @@ std::string repair_summary(const RepairCounts& c) {
   return text;
 }
 
-nlohmann::json repairs_to_json(const RepairCounts& c) {
+std::vector<std::pair<std::string, int64_t>> repair_counts_by_name(const RepairCounts& c) {
   return {{"repeated_vertex_faces", c.repeated_vertex_faces},
           {"duplicate_faces", c.duplicate_faces},
           {"zero_area_faces", c.zero_area_faces},
@@ -429,6 +429,12 @@ nlohmann::json repairs_to_json(const RepairCounts& c) {
           {"vertex_copies", c.vertex_copies},
           {"pinned_vertices", c.pinned_vertices},
           {"unreferenced_vertices", c.unreferenced_vertices}};
+}
+
+nlohmann::json repairs_to_json(const RepairCounts& c) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [name, count] : repair_counts_by_name(c)) out[name] = count;
+  return out;
 }
 
 }  // namespace ninety

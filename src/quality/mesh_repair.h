@@ -31,6 +31,7 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -89,6 +90,8 @@ FlatMesh weld_repaired(FlatMesh result, const std::vector<int32_t>& result_index
 
 // "repaired: 38 vertices split, ..." (the kinds that occurred), "" when none.
 std::string repair_summary(const RepairCounts& counts);
+// Every kind under its name (as in the report's "repairs"), in one order.
+std::vector<std::pair<std::string, int64_t>> repair_counts_by_name(const RepairCounts& counts);
 nlohmann::json repairs_to_json(const RepairCounts& counts);
 
 }  // namespace ninety
