@@ -419,15 +419,24 @@ TEST_CASE("cli: zero-area face", "[cli]") {
                  {"bad.obj", "face 1 (vertices 1 2 3)", "zero area", "numbered from 1"});
 }
 
-TEST_CASE("cli: face with a repeated vertex", "[cli]") {
+TEST_CASE("cli: a face with a repeated vertex is read, counted by stats, refused by remesh's validation", "[cli]") {
+  // The readers pass such faces on (a repair step elsewhere drops and counts
+  // them); validation still refuses them, naming the face and its line.
   Sandbox box;
   SECTION("OBJ") {
-    box.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2\n");
-    expect_refused(box, "remesh bad.obj -o out.obj --quiet", {"bad.obj:4:", "repeats vertex index 2"});
+    box.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 2\n");
+    CHECK(stats_json(box, "bad.obj")["faces"].get<long long>() == 2);
+    expect_refused(box, "remesh bad.obj -o out.obj --quiet", {"bad.obj:6:", "repeated vertex"});
   }
   SECTION("OFF") {
     box.write("bad.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 0\n");
-    expect_refused(box, "remesh bad.off -o out.obj --quiet", {"bad.off:6:", "repeats vertex index 0"});
+    CHECK(stats_json(box, "bad.off")["faces"].get<long long>() == 1);
+    expect_refused(box, "remesh bad.off -o out.obj --quiet", {"bad.off:6:", "repeated vertex"});
+  }
+  SECTION("a quad with fewer than 3 distinct corners") {
+    box.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 2 1\n");
+    CHECK(stats_json(box, "bad.obj")["faces"].get<long long>() == 2);
+    expect_refused(box, "remesh bad.obj -o out.obj --quiet", {"bad.obj:5:", "repeated vertex"});
   }
 }
 

@@ -679,18 +679,43 @@ TEST_CASE("io: error: face with fewer than 3 vertices", "[io]") {
              Catch::Contains("s.ply:12: face 0:") && Catch::Contains("face has 2 vertices"));
 }
 
-TEST_CASE("io: error: face with a repeated vertex index", "[io]") {
-  CHECK_THAT(error_of([] { obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -3\n", "d.obj"); }),
-             Catch::Contains("d.obj:4:") && Catch::Contains("repeats vertex index -3"));
-  CHECK_THAT(error_of([] { off("OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n4 0 1 2 1\n", "d.off"); }),
-             Catch::Contains("d.off:7:") && Catch::Contains("repeats vertex index 1"));
-  CHECK_THAT(error_of([] {
-               ply("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                   "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
-                   "end_header\n0 0 0\n1 0 0\n0 1 0\n3 2 2 1\n",
-                   "d.ply");
-             }),
-             Catch::Contains("d.ply:13: face 0:") && Catch::Contains("repeats vertex index 2"));
+TEST_CASE("io: a triangle with a repeated vertex is passed through as it is, by every reader", "[io]") {
+  // Validation reports such faces (and a repair step drops and counts them);
+  // the readers keep them.
+  CHECK(obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -3\n").faces == std::vector<int32_t>{0, 1, 0});
+  CHECK(off("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 0\n").faces == std::vector<int32_t>{0, 1, 0});
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  CHECK(ply(header + "0 0 0\n1 0 0\n0 1 0\n3 2 2 1\n").faces == std::vector<int32_t>{2, 2, 1});
+  // Binary PLY, both the fast triangle loop and the general reader (a
+  // triangle after the vertices, a face before them).
+  FlatMesh m;
+  m.add_vertex(0, 0, 0), m.add_vertex(1, 0, 0), m.add_vertex(0, 1, 0);
+  m.add_face(0, 1, 2), m.add_face(1, 1, 2);
+  TempDir dir;
+  write_mesh(dir.file("r.ply"), m);
+  CHECK(read_mesh(dir.file("r.ply")).faces == m.faces);
+}
+
+TEST_CASE("io: a polygon loses its consecutive repeated corners before it is triangulated", "[io]") {
+  const std::string square = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
+  // a b b c d (and the wrap-around d ... d) is the quad a b c d.
+  CHECK(obj(square + "f 1 2 2 3 4\n").num_faces() == 2);
+  CHECK(obj(square + "f 4 1 2 3 4\n").num_faces() == 2);
+  CHECK(obj(square + "f 1 2 2 3 4\n").faces == obj(square + "f 1 2 3 4\n").faces);
+  // Three distinct corners left: one proper triangle.
+  CHECK(obj(square + "f 1 1 2 3\n").faces == std::vector<int32_t>{0, 1, 2});
+  // Fewer than 3 distinct corners left: one triangle holding the repeated
+  // vertex (a b b), for validation to see.
+  CHECK(obj(square + "f 1 2 2 2\n").faces == std::vector<int32_t>{0, 1, 1});
+  CHECK(obj(square + "f 1 2 1 2\n").faces == std::vector<int32_t>{0, 1, 1});
+  CHECK(obj(square + "f 3 3 3 3\n").faces == std::vector<int32_t>{2, 2, 2});
+  CHECK(off("OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 1 0\n").faces == std::vector<int32_t>{0, 1, 1});
+  CHECK(ply("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+            "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+            "0 0 0\n1 0 0\n1 1 0\n0 1 0\n5 0 1 2 2 3\n")
+            .num_faces() == 2);
 }
 
 TEST_CASE("io: error: empty mesh", "[io]") {

@@ -56,7 +56,6 @@ FlatMesh read_obj_buffer(const char* data, std::size_t size, const std::string& 
   }
 
   std::vector<int32_t> corners;  // one polygon, 0-based
-  std::vector<int64_t> written;  // the same, as spelled in the file
   TextCursor in(data, size);
   for (; !in.done(); in.next_line()) {
     if (in.at_line_end()) continue;  // blank line or comment
@@ -70,7 +69,6 @@ FlatMesh read_obj_buffer(const char* data, std::size_t size, const std::string& 
 
     } else if (keyword == "f") {
       corners.clear();
-      written.clear();
       const int64_t defined = static_cast<int64_t>(mesh.num_vertices());
       while (!in.at_line_end()) {
         int64_t index = 0;
@@ -96,16 +94,11 @@ FlatMesh read_obj_buffer(const char* data, std::size_t size, const std::string& 
                         "vertex index " + std::to_string(index) + " out of range (" +
                             std::to_string(defined) + " vertices defined so far)");
         corners.push_back(static_cast<int32_t>(resolved));
-        written.push_back(index);
       }
       if (corners.size() < 3)
         throw_at_line(
             path, in.line,
             "face has " + std::to_string(corners.size()) + " vertices (at least 3 needed)");
-      const std::size_t repeat = first_repeated_corner(corners.data(), corners.size());
-      if (repeat != corners.size())
-        throw_at_line(path, in.line,
-                      "face repeats vertex index " + std::to_string(written[repeat]));
       triangulate_polygon(mesh.x, mesh.y, mesh.z, corners.data(), corners.size(), mesh.faces);
       record_face_lines(face_lines, mesh.num_faces(), in.line);
 

@@ -208,9 +208,6 @@ FlatMesh read_off_buffer(const char* data, std::size_t size, const std::string& 
       corners.push_back(static_cast<int32_t>(index));
     }
     // A colour may follow the indices; ignored.
-    const std::size_t repeat = first_repeated_corner(corners.data(), corners.size());
-    if (repeat != corners.size())
-      throw face_error("face repeats vertex index " + std::to_string(corners[repeat]));
     triangulate_polygon(mesh.x, mesh.y, mesh.z, corners.data(), corners.size(), mesh.faces);
     record_face_lines(face_lines, mesh.num_faces(), in.line);
   }

@@ -373,10 +373,6 @@ void read_body(Reader& reader, const Header& header, std::size_t body_size, cons
             }
             corners.push_back(static_cast<int32_t>(index));
           }
-          const std::size_t repeat = first_repeated_corner(corners.data(), corners.size());
-          if (repeat != corners.size())
-            throw InputError(reader.where(place) + "face repeats vertex index " +
-                             std::to_string(corners[repeat]));
           if (vertices_read || corners.size() == 3) {
             triangulate_polygon(mesh.x, mesh.y, mesh.z, corners.data(), corners.size(), mesh.faces);
             record_face_lines(face_lines, mesh.num_faces(), line);
@@ -411,8 +407,8 @@ void read_body(Reader& reader, const Header& header, std::size_t body_size, cons
 // indices, every face a triangle. It was most of the reading time of a 1M
 // triangle file (a generic read and conversion per value). Returns false,
 // having read nothing into `mesh`, for any other layout and for any
-// element the loop cannot take as it is (a polygon, an index out of range
-// or repeated, a coordinate NaN or infinite, a file that ends early): the
+// element the loop cannot take as it is (a polygon, an index out of
+// range, a coordinate NaN or infinite, a file that ends early): the
 // general reader then reads the body and says what is wrong, if anything.
 bool read_triangle_body_fast(const char* body, const char* end, const Header& header, bool swap,
                              FlatMesh& mesh, std::vector<int32_t>* face_lines) {
@@ -509,10 +505,6 @@ bool read_triangle_body_fast(const char* body, const char* end, const Header& he
           return;
         }
         corners[k] = static_cast<int32_t>(index);
-      }
-      if (first_repeated_corner(corners, 3) != 3) {
-        taken.store(false, std::memory_order_relaxed);
-        return;
       }
     }
   });

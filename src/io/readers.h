@@ -85,19 +85,4 @@ inline void parse_vertex_xyz(TextCursor& in, const std::string& path, double c[3
   }
 }
 
-// Position of the first corner that repeats an earlier corner of the same
-// polygon, or `count` when all corners differ. A repeated corner makes a
-// zero-area sliver, so every reader rejects it (naming the index as the file
-// spells it, which only the reader knows).
-inline std::size_t first_repeated_corner(const int32_t* corners, std::size_t count) {
-  if (count == 3)  // the common case, without the loops
-    return corners[1] == corners[0]                                 ? 1
-           : (corners[2] == corners[0] || corners[2] == corners[1]) ? 2
-                                                                    : 3;
-  for (std::size_t i = 1; i < count; ++i)
-    for (std::size_t j = 0; j < i; ++j)
-      if (corners[i] == corners[j]) return i;
-  return count;
-}
-
 }  // namespace ninety

@@ -43,10 +43,39 @@ constexpr std::size_t kBestEarLimit = 32;
 void triangulate_polygon(const std::vector<double>& x, const std::vector<double>& y,
                          const std::vector<double>& z, const int32_t* corners, std::size_t count,
                          std::vector<int32_t>& triangles) {
-  if (count == 3) {
+  if (count == 3) {  // as it is, even with a repeated vertex: validation counts those
     triangles.insert(triangles.end(), corners, corners + 3);
     return;
   }
+  // A corner equal to the one before it (cyclically) adds nothing to the
+  // polygon's outline: drop it. A polygon with fewer than 3 distinct corners
+  // becomes one triangle that repeats a vertex, so that the defect reaches
+  // validation (and the repair that counts it) rather than vanishing here.
+  const int32_t first = corners[0];
+  std::size_t second = 1;
+  while (second < count && corners[second] == first) ++second;
+  std::size_t third = second + 1;
+  while (third < count && (corners[third] == first || corners[third] == corners[second])) ++third;
+  if (third >= count) {  // a b b (or a a a)
+    const int32_t other = second < count ? corners[second] : first;
+    triangles.push_back(first);
+    triangles.push_back(other);
+    triangles.push_back(other);
+    return;
+  }
+  bool repeats = false;
+  for (std::size_t i = 0; i < count && !repeats; ++i) repeats = corners[i] == corners[(i + 1) % count];
+  if (repeats) {
+    thread_local std::vector<int32_t> kept;
+    kept.clear();
+    for (std::size_t i = 0; i < count; ++i)
+      if (corners[i] != corners[(i + 1) % count]) kept.push_back(corners[i]);
+    // `kept` has 3 or more corners (as many distinct ones as `corners`) and
+    // no repeats left, so the call below never comes back here.
+    triangulate_polygon(x, y, z, kept.data(), kept.size(), triangles);
+    return;
+  }
+
   // Scratch space reused across calls: files with millions of quads would
   // otherwise spend their time in the allocator.
   thread_local std::vector<P2> flat;

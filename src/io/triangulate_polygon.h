@@ -8,9 +8,15 @@
 
 namespace ninety {
 
-// Appends (count - 2) triangles, as index triples, to `triangles`, keeping the
-// polygon's winding. `corners` are 0-based indices into x/y/z, all valid and
-// distinct, count >= 3. Triangles and quads are the fast common cases.
+// Appends triangles, as index triples, to `triangles`, keeping the polygon's
+// winding. `corners` are 0-based indices into x/y/z, all valid, count >= 3.
+// Faces with a repeated vertex are meaningful defects that validation and
+// repair count, so none is refused here: a triangle is appended as it is;
+// a polygon first loses the corners equal to their (cyclic) predecessor,
+// then gives (kept - 2) triangles when 3 or more distinct corners remain
+// (a vertex the outline visits twice, a b a c, may still give a triangle
+// repeating it), else one triangle "a b b". Triangles and quads are the
+// fast common cases.
 void triangulate_polygon(const std::vector<double>& x, const std::vector<double>& y,
                          const std::vector<double>& z, const int32_t* corners, std::size_t count,
                          std::vector<int32_t>& triangles);
