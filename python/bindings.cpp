@@ -296,14 +296,14 @@ every angle is within the bound).)");
         ninety::read_mesh(path, V, F);
         return py::make_tuple(vertices_to(V), faces_to(F));
       },
-      py::arg("path"), "Read .obj, .ply or .off; returns (V, F).");
+      py::arg("path"), "Read .obj, .ply, .off or .stl; returns (V, F).");
 
   m.def(
       "write_mesh",
       [](const std::string& path, const py::handle& V, const py::handle& F) {
         ninety::write_mesh(path, vertices_from(V, "V"), faces_from(F, "F"));
       },
-      py::arg("path"), py::arg("V"), py::arg("F"), "Write .obj, .ply or .off (atomically, exact coordinates).");
+      py::arg("path"), py::arg("V"), py::arg("F"), "Write .obj, .ply or .off (atomically, exact coordinates) or .stl (float32 coordinates).");
 
   m.def(
       "render_svg",

@@ -25,7 +25,7 @@ std::vector<std::string> mesh_files(const std::string& spec) {
       for (const auto& entry : fs::directory_iterator(item)) {
         std::string ext = entry.path().extension().string();
         std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-        if (entry.is_regular_file() && (ext == ".obj" || ext == ".ply" || ext == ".off"))
+        if (entry.is_regular_file() && (ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl"))
           found.push_back(entry.path().string());
       }
       std::sort(found.begin(), found.end());
@@ -36,7 +36,7 @@ std::vector<std::string> mesh_files(const std::string& spec) {
       throw InputError("mesh set: " + item + " does not exist");
     }
   }
-  if (files.empty()) throw InputError("mesh set '" + spec + "' holds no .obj, .ply or .off file");
+  if (files.empty()) throw InputError("mesh set '" + spec + "' holds no .obj, .ply, .off or .stl file");
   return files;
 }
 

@@ -277,9 +277,9 @@ TEST_CASE("cli: unreadable input file", "[cli]") {
 
 TEST_CASE("cli: unknown input extension", "[cli]") {
   Sandbox box;
-  SECTION(".stl") {
-    box.write("mesh.stl", kOctahedronObj);
-    expect_refused(box, "remesh mesh.stl -o out.obj --quiet", {"mesh.stl", "unknown mesh file extension", ".stl"});
+  SECTION(".3mf") {
+    box.write("mesh.3mf", kOctahedronObj);
+    expect_refused(box, "remesh mesh.3mf -o out.obj --quiet", {"mesh.3mf", "unknown mesh file extension", ".3mf"});
   }
   SECTION(".xyz") {
     box.write("mesh.xyz", kOctahedronObj);
@@ -546,7 +546,7 @@ TEST_CASE("cli: output into a non-existent directory", "[cli]") {
 TEST_CASE("cli: unknown output extension", "[cli]") {
   Sandbox box;
   box.write("in.obj", kOctahedronObj);
-  expect_refused(box, "remesh in.obj -o out.stl --quiet", {"out.stl", "unknown mesh file extension"}, "out.stl");
+  expect_refused(box, "remesh in.obj -o out.3mf --quiet", {"out.3mf", "unknown mesh file extension"}, "out.3mf");
 }
 
 TEST_CASE("cli: a refused run leaves an existing output file alone", "[cli]") {
@@ -646,6 +646,31 @@ TEST_CASE("cli: a valid octahedron remeshes, checks and reports stats", "[cli]")
   const nlohmann::json j = stats_json(box, "out.obj");
   CHECK(j["faces"].get<long long>() == 8);
   CHECK(j["obtuse"].get<long long>() == 0);
+}
+
+TEST_CASE("cli: an ascii STL input remeshes to a binary STL output that reads back", "[cli]") {
+  Sandbox box;
+  box.write("part.stl", std::string("solid octahedron\n") +
+                        "facet normal 0 0 0 outer loop vertex 1 0 0 vertex 0 1 0 vertex 0 0 1 endloop endfacet\n"
+                        "facet normal 0 0 0 outer loop vertex 0 1 0 vertex -1 0 0 vertex 0 0 1 endloop endfacet\n"
+                        "facet normal 0 0 0 outer loop vertex -1 0 0 vertex 0 -1 0 vertex 0 0 1 endloop endfacet\n"
+                        "facet normal 0 0 0 outer loop vertex 0 -1 0 vertex 1 0 0 vertex 0 0 1 endloop endfacet\n"
+                        "facet normal 0 0 0 outer loop vertex 0 1 0 vertex 1 0 0 vertex 0 0 -1 endloop endfacet\n"
+                        "facet normal 0 0 0 outer loop vertex -1 0 0 vertex 0 1 0 vertex 0 0 -1 endloop endfacet\n"
+                        "facet normal 0 0 0 outer loop vertex 0 -1 0 vertex -1 0 0 vertex 0 0 -1 endloop endfacet\n"
+                        "facet normal 0 0 0 outer loop vertex 1 0 0 vertex 0 -1 0 vertex 0 0 -1 endloop endfacet\n"
+                        "endsolid octahedron\n");
+  const Result r = run(box, "remesh part.stl -o out.stl --quiet");
+  INFO("stderr: " << r.err);
+  REQUIRE(r.code == 0);
+  REQUIRE(fs::is_regular_file(box / "out.stl"));
+  CHECK(fs::file_size(box / "out.stl") == 84 + 50 * 8);  // the octahedron is already non-obtuse
+  const nlohmann::json j = stats_json(box, "out.stl");
+  CHECK(j["faces"].get<long long>() == 8);
+  CHECK(j["obtuse"].get<long long>() == 0);
+  const Result c = run(box, "check part.stl out.stl");
+  INFO("check stdout: " << c.out << "\ncheck stderr: " << c.err);
+  CHECK(c.code == 0);
 }
 
 TEST_CASE("cli: the femur remeshes to no obtuse triangles and passes check", "[cli]") {

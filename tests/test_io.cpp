@@ -401,11 +401,11 @@ TEST_CASE("io: error: file unreadable (a directory)", "[io]") {
 }
 
 TEST_CASE("io: error: unknown extension", "[io]") {
-  CHECK_THAT(error_of([] { read_mesh("mesh.stl"); }),
-             Catch::Contains("mesh.stl") && Catch::Contains("unknown mesh file extension '.stl'"));
+  CHECK_THAT(error_of([] { read_mesh("mesh.3mf"); }),
+             Catch::Contains("mesh.3mf") && Catch::Contains("unknown mesh file extension '.3mf'"));
   CHECK_THAT(error_of([] { read_mesh("noextension"); }), Catch::Contains("no extension"));
-  CHECK_THAT(error_of([] { write_mesh("out.stl", awkward_mesh()); }),
-             Catch::Contains("out.stl") && Catch::Contains("unknown mesh file extension"));
+  CHECK_THAT(error_of([] { write_mesh("out.3mf", awkward_mesh()); }),
+             Catch::Contains("out.3mf") && Catch::Contains("unknown mesh file extension"));
 }
 
 TEST_CASE("io: error: malformed number or line", "[io]") {

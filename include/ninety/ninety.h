@@ -175,9 +175,10 @@ Contract check(const std::vector<double>& V_in, const std::vector<std::int32_t>&
 
 // --- Files -------------------------------------------------------------------
 
-// .obj, .ply or .off by extension (polygons are triangulated on read).
+// .obj, .ply, .off or .stl by extension (polygons are triangulated on read;
+// STL corners are welded into shared vertices by exact position).
 void read_mesh(const std::string& path, std::vector<double>& V, std::vector<std::int32_t>& F);
-// Atomic write; coordinates round-trip exactly.
+// Atomic write; coordinates round-trip exactly, except in .stl (float32).
 void write_mesh(const std::string& path, const std::vector<double>& V, const std::vector<std::int32_t>& F);
 
 }  // namespace ninety

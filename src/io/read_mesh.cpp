@@ -18,7 +18,7 @@ namespace {
 [[noreturn]] void unknown_extension(const std::string& path, const std::string& ext) {
   throw_in_file(path, (ext.empty() ? std::string("file name has no extension")
                                    : "unknown mesh file extension '" + ext + "'") +
-                          " (expected .obj, .ply or .off)");
+                          " (expected .obj, .ply, .off or .stl)");
 }
 
 std::string lowercase_extension(const std::string& path) {
@@ -74,6 +74,7 @@ FlatMesh read_mesh_buffer(const char* data, std::size_t size, const std::string&
   if (ext == ".obj") return read_obj_buffer(data, size, path, face_lines);
   if (ext == ".ply") return read_ply_buffer(data, size, path, face_lines);
   if (ext == ".off") return read_off_buffer(data, size, path, face_lines);
+  if (ext == ".stl") return read_stl_buffer(data, size, path, face_lines);
   unknown_extension(path, ext);
 }
 
@@ -84,7 +85,7 @@ FlatMesh read_mesh_buffer(const char* data, std::size_t size, const std::string&
 FlatMesh read_mesh(const std::string& path, std::vector<int32_t>* face_lines) {
   // Check the extension first: no point reading a gigabyte we cannot parse.
   const std::string ext = lowercase_extension(path);
-  if (ext != ".obj" && ext != ".ply" && ext != ".off") unknown_extension(path, ext);
+  if (ext != ".obj" && ext != ".ply" && ext != ".off" && ext != ".stl") unknown_extension(path, ext);
   const std::string bytes = read_whole_file(path);
   return read_mesh_buffer(bytes.data(), bytes.size(), path, face_lines);
 }

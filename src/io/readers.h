@@ -23,12 +23,16 @@ namespace ninety {
 // When `face_lines` is given it is filled with one entry per triangle of the
 // result: the 1-based line of the file face it came from (every triangle of
 // a split polygon gets the polygon's line), or 0 where lines mean nothing
-// (binary PLY).
+// (binary PLY, binary STL).
 FlatMesh read_obj_buffer(const char* data, std::size_t size, const std::string& path,
                          std::vector<int32_t>* face_lines = nullptr);
 FlatMesh read_ply_buffer(const char* data, std::size_t size, const std::string& path,
                          std::vector<int32_t>* face_lines = nullptr);
 FlatMesh read_off_buffer(const char* data, std::size_t size, const std::string& path,
+                         std::vector<int32_t>* face_lines = nullptr);
+// Binary or ascii STL (told apart by the size), corners welded by exact
+// position; face lines are the "facet" lines of an ascii file, 0 for binary.
+FlatMesh read_stl_buffer(const char* data, std::size_t size, const std::string& path,
                          std::vector<int32_t>* face_lines = nullptr);
 
 // Stream front ends: slurp the stream, then parse the buffer.
@@ -37,6 +41,8 @@ FlatMesh read_obj(std::istream& in, const std::string& path,
 FlatMesh read_ply(std::istream& in, const std::string& path,
                   std::vector<int32_t>* face_lines = nullptr);
 FlatMesh read_off(std::istream& in, const std::string& path,
+                  std::vector<int32_t>* face_lines = nullptr);
+FlatMesh read_stl(std::istream& in, const std::string& path,
                   std::vector<int32_t>* face_lines = nullptr);
 
 // The whole file as bytes; throws InputError "<path>: cannot read file: ..."

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -190,6 +192,40 @@ void write_ply(BufferedFile& out, const FlatMesh& mesh) {
   });
 }
 
+// Binary STL: each face as a float32 normal and three float32 corners, so
+// coordinates are rounded to the nearest float (STL has no other precision)
+// and the shared vertices are lost (readers weld them back by position).
+// The normal is the face's own, from the doubles; zero for a degenerate face.
+void write_stl(BufferedFile& out, const FlatMesh& mesh) {
+  if (mesh.num_faces() > UINT32_MAX)
+    throw WriteFailure{"too many faces for binary STL (" + std::to_string(mesh.num_faces()) +
+                       ", at most 4294967295)"};
+  // Not starting with "solid", which would suggest an ascii file.
+  char header[84] = {};
+  const std::string says = "binary STL written by ninety; coordinates rounded to float32";
+  std::memcpy(header, says.data(), says.size());
+  const bool swap = !host_is_little_endian();
+  put_le(header + 80, static_cast<uint32_t>(mesh.num_faces()), swap);
+  out.append(header, sizeof header);
+  put_records(out, mesh.num_faces(), 50, [&](std::size_t f, char* p) {
+    const std::size_t a = static_cast<std::size_t>(mesh.faces[3 * f]),
+                      b = static_cast<std::size_t>(mesh.faces[3 * f + 1]),
+                      c = static_cast<std::size_t>(mesh.faces[3 * f + 2]);
+    const double ux = mesh.x[b] - mesh.x[a], uy = mesh.y[b] - mesh.y[a], uz = mesh.z[b] - mesh.z[a];
+    const double vx = mesh.x[c] - mesh.x[a], vy = mesh.y[c] - mesh.y[a], vz = mesh.z[c] - mesh.z[a];
+    double n[3] = {uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (double& component : n) component = length > 0 ? component / length : 0.0;
+    for (double component : n) p = put_le(p, static_cast<float>(component), swap);
+    for (const std::size_t v : {a, b, c}) {
+      p = put_le(p, static_cast<float>(mesh.x[v]), swap);
+      p = put_le(p, static_cast<float>(mesh.y[v]), swap);
+      p = put_le(p, static_cast<float>(mesh.z[v]), swap);
+    }
+    return put_le(p, uint16_t{0}, swap);  // attribute byte count
+  });
+}
+
 std::string lowercase_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext)
@@ -217,10 +253,11 @@ void write_mesh(const std::string& path, const FlatMesh& mesh) {
   Writer writer = ext == ".obj"   ? write_obj
                   : ext == ".off" ? write_off
                   : ext == ".ply" ? write_ply
+                  : ext == ".stl" ? write_stl
                                   : nullptr;
   if (!writer)
     throw InputError(path + ": unknown mesh file extension '" + ext +
-                     "' (expected .obj, .ply or .off)");
+                     "' (expected .obj, .ply, .off or .stl)");
 
   const int32_t vertex_count = static_cast<int32_t>(mesh.num_vertices());
   for (std::size_t i = 0; i < mesh.faces.size(); ++i)

@@ -1,7 +1,12 @@
 // write_mesh: saves a triangle mesh as .obj or .off (ascii, digits that read
-// back to the same doubles) or .ply (binary little endian, double coordinates,
-// int32 indices), chosen by the extension. The file appears atomically: a
-// reader sees either the old file or the complete new one, never a torn write.
+// back to the same doubles), .ply (binary little endian, double coordinates,
+// int32 indices) or .stl (binary little endian; coordinates ROUNDED to
+// float32, as the format has them, and faces written as separate triangles
+// with their normals: reading it back welds them again, but two vertices
+// whose positions round to the same floats become one, and coordinates
+// beyond float range become infinite), chosen by the extension. The file
+// appears atomically: a reader sees either the old file or the complete new
+// one, never a torn write.
 #pragma once
 #include <string>
 

@@ -33,8 +33,8 @@ void check_output_target(const std::string& path, bool is_mesh) {
   namespace fs = std::filesystem;
   std::string ext = fs::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (is_mesh && ext != ".obj" && ext != ".ply" && ext != ".off")
-    throw InputError(path + ": unknown mesh file extension '" + ext + "' for the output (use .obj, .ply or .off)");
+  if (is_mesh && ext != ".obj" && ext != ".ply" && ext != ".off" && ext != ".stl")
+    throw InputError(path + ": unknown mesh file extension '" + ext + "' for the output (use .obj, .ply, .off or .stl)");
   const fs::path dir = fs::path(path).parent_path();
   if (!dir.empty() && !fs::is_directory(dir)) throw InputError(path + ": cannot write: no such file or directory '" + dir.string() + "'");
 }
