@@ -384,7 +384,7 @@ TEST_CASE("api: read_mesh and write_mesh round-trip exactly", "[api]") {
     CHECK(back.V == in.V);
     CHECK(back.F == in.F);
   }
-  CHECK_THAT(error_of([&] { ninety::write_mesh((dir / "m.stl").string(), in.V, in.F); }), Catch::Contains("m.stl"));
+  CHECK_THAT(error_of([&] { ninety::write_mesh((dir / "m.3mf").string(), in.V, in.F); }), Catch::Contains("m.3mf"));
   std::filesystem::remove_all(dir);
   CHECK(ninety::version() == "0.1.0");
 }
