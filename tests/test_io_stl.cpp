@@ -1,5 +1,5 @@
 // Tests of the STL reader and writer (binary and ascii, corners welded by
-// exact position).
+// exact position) and of the binary OFF reader.
 #include <unistd.h>
 
 #include <algorithm>
@@ -52,6 +52,9 @@ FlatMesh stl(const std::string& bytes, const std::string& name = "mem.stl",
              std::vector<int32_t>* lines = nullptr) {
   return read_stl_buffer(bytes.data(), bytes.size(), name, lines);
 }
+FlatMesh off(const std::string& bytes, const std::string& name = "mem.off") {
+  return read_off_buffer(bytes.data(), bytes.size(), name);
+}
 
 template <class F>
 std::string error_of(F&& read) {
@@ -65,12 +68,17 @@ std::string error_of(F&& read) {
 void put_u32_le(std::string& s, uint32_t v) {
   for (int i = 0; i < 4; ++i) s += static_cast<char>((v >> (8 * i)) & 0xFF);
 }
+void put_u32_be(std::string& s, uint32_t v) {
+  for (int i = 3; i >= 0; --i) s += static_cast<char>((v >> (8 * i)) & 0xFF);
+}
 uint32_t float_bits(float f) {
   uint32_t b;
   std::memcpy(&b, &f, 4);
   return b;
 }
 void put_f32_le(std::string& s, float f) { put_u32_le(s, float_bits(f)); }
+void put_f32_be(std::string& s, float f) { put_u32_be(s, float_bits(f)); }
+void put_i32_be(std::string& s, int32_t v) { put_u32_be(s, static_cast<uint32_t>(v)); }
 
 // A binary STL of the mesh's faces, written here (not by write_mesh), with
 // the given 80-byte header text and `declared` facets in the count field.
@@ -144,6 +152,25 @@ FlatMesh awkward_cube() {
     m.z[v] = -m.z[v] * 1e-3;
   }
   return m;
+}
+
+// A binary OFF ("OFF BINARY", big endian) of the mesh.
+std::string binary_off(const FlatMesh& m, const std::string& keyword = "OFF") {
+  std::string s = keyword + " BINARY\n";
+  put_i32_be(s, static_cast<int32_t>(m.num_vertices()));
+  put_i32_be(s, static_cast<int32_t>(m.num_faces()));
+  put_i32_be(s, 0);
+  for (std::size_t v = 0; v < m.num_vertices(); ++v) {
+    put_f32_be(s, static_cast<float>(m.x[v]));
+    put_f32_be(s, static_cast<float>(m.y[v]));
+    put_f32_be(s, static_cast<float>(m.z[v]));
+  }
+  for (std::size_t f = 0; f < m.num_faces(); ++f) {
+    put_i32_be(s, 3);
+    for (int k = 0; k < 3; ++k) put_i32_be(s, m.faces[3 * f + k]);
+    put_i32_be(s, 0);
+  }
+  return s;
 }
 
 FlatMesh tetrahedron() {
@@ -350,4 +377,68 @@ TEST_CASE("stl: every data set mesh written as STL reads back with the OBJ's fac
     const FlatMesh back = read_mesh(path);
     CHECK(connectivity_difference(mesh, back, true) == "");
   }
+}
+
+// ---------------------------------------------------------- binary OFF ----
+
+TEST_CASE("off binary: a big-endian tetrahedron reads as the tetrahedron", "[io][off]") {
+  const FlatMesh m = tetrahedron();
+  const FlatMesh back = off(binary_off(m));
+  CHECK(back.x == m.x);
+  CHECK(back.y == m.y);
+  CHECK(back.z == m.z);
+  CHECK(back.faces == m.faces);
+  // The first count is 00 00 00 04 in the file.
+  CHECK(binary_off(m).substr(11, 4) == std::string("\0\0\0\4", 4));
+}
+
+TEST_CASE("off binary: vertex normals, colours and texture coordinates, face colours and polygons are read past", "[io][off]") {
+  std::string s = "# a comment\nSTCNOFF BINARY\r\n";
+  put_i32_be(s, 4), put_i32_be(s, 1), put_i32_be(s, 0);
+  const float square[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  for (const auto& p : square) {
+    put_f32_be(s, p[0]), put_f32_be(s, p[1]), put_f32_be(s, 0.25f);
+    for (int k = 0; k < 3 + 4 + 2; ++k) put_f32_be(s, 9.0f);  // normal, colour, texture
+  }
+  put_i32_be(s, 4);
+  for (int k = 0; k < 4; ++k) put_i32_be(s, k);
+  put_i32_be(s, 3);
+  for (int k = 0; k < 3; ++k) put_f32_be(s, 0.5f);
+  const FlatMesh m = off(s);
+  CHECK(m.num_vertices() == 4);
+  CHECK(m.num_faces() == 2);
+  CHECK(m.z == std::vector<double>(4, 0.25));
+}
+
+TEST_CASE("off binary: errors name the file and the element", "[io][off]") {
+  const FlatMesh m = tetrahedron();
+  const std::string good = binary_off(m);
+  const std::size_t faces_at = 11 + 12 + 4 * 12;
+  CHECK_THAT(error_of([&] { off(good.substr(0, faces_at + 20 + 8), "t.off"); }),
+             Catch::Contains("t.off: face 1: file ends early") && Catch::Contains("declares 4 faces"));
+  CHECK_THAT(error_of([&] { off(good.substr(0, 11 + 12 + 20), "v.off"); }),
+             Catch::Contains("v.off: vertex 1: file ends early") && Catch::Contains("declares 4 vertices"));
+  CHECK_THAT(error_of([&] { off(good + "x", "x.off"); }),
+             Catch::Contains("x.off: unexpected 1 bytes after the last face"));
+  std::string bad_index = good;
+  bad_index[faces_at + 20 + 4 + 3] = 9;  // face 1's first index
+  CHECK_THAT(error_of([&] { off(bad_index, "i.off"); }),
+             Catch::Contains("i.off: face 1: vertex index 9 out of range (4 vertices)"));
+  FlatMesh n = m;
+  n.x[2] = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THAT(error_of([&] { off(binary_off(n), "n.off"); }),
+             Catch::Contains("n.off: vertex 2: vertex coordinate is NaN or infinite"));
+  CHECK_THAT(error_of([&] { off(binary_off(m, "4OFF"), "w.off"); }),
+             Catch::Contains("unsupported binary OFF variant '4OFF'"));
+  std::string small = good;
+  small[faces_at + 3] = 2;  // face 0 claims 2 vertices
+  CHECK_THAT(error_of([&] { off(small, "s.off"); }), Catch::Contains("s.off: face 0: face has 2 vertices"));
+  CHECK_THAT(error_of([&] { off("OFF BINARY\n\0\0", "c.off"); }),
+             Catch::Contains("c.off: file ends inside the binary counts"));
+}
+
+TEST_CASE("off binary: a polygon with a repeated corner is passed on, as in every reader", "[io][off]") {
+  FlatMesh m = tetrahedron();
+  m.faces[2] = m.faces[1];  // face 0 becomes 0 2 2
+  CHECK(off(binary_off(m)).faces == m.faces);
 }

@@ -1,5 +1,11 @@
-// read_mesh: loads a triangle mesh from an .obj, .ply or .off file (chosen by
-// the extension, case-insensitively), triangulating polygons on the way.
+// read_mesh: loads a triangle mesh from an .obj, .ply, .off or .stl file
+// (chosen by the extension, case-insensitively), triangulating polygons on
+// the way. PLY may be ascii or binary (either byte order), OFF ascii or
+// Geomview's "OFF BINARY", STL binary or ascii (told apart by the file's
+// size, not by its "solid" header); STL corners are welded into shared
+// vertices by exact position, numbered in order of first appearance.
+// Faces that repeat a vertex are passed on, not refused (see
+// triangulate_polygon.h): validation reports them.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -11,15 +17,16 @@
 namespace ninety {
 
 // Throws InputError "<path>:<line>: <what is wrong>" (or "<path>: <element>
-// <index>: ..." for binary PLY) for a missing file, an unknown extension, a
-// malformed or truncated file, a bad index, a NaN coordinate, a degenerate
-// polygon, or a file with no faces.
+// <index>: ..." for binary PLY and OFF, "<path>: facet <index>: ..." for
+// binary STL, indices from 0) for a missing file, an unknown extension, a
+// malformed or truncated file, a bad index, a NaN coordinate, a face of
+// fewer than 3 vertices, or a file with no faces.
 FlatMesh read_mesh(const std::string& path);
 
 // The same, also filling `face_lines` (when not null) with one entry per
 // triangle of the result: the 1-based line of the file face it came from
-// (all triangles of a split polygon share their polygon's line), or 0 when
-// lines mean nothing (binary PLY). Hand it to validate_mesh so its messages
+// (all triangles of a split polygon share their polygon's line; an ascii STL
+// facet's is its "facet" line), or 0 when lines mean nothing (binary files). Hand it to validate_mesh so its messages
 // can say "<path>:<line>: face ...".
 FlatMesh read_mesh(const std::string& path, std::vector<int32_t>* face_lines);
 

@@ -1,6 +1,7 @@
 // Geomview OFF reader (ascii): a header keyword, a counts line, one vertex
 // per line, then one polygon per line. Variants with per-vertex colours or
 // normals (COFF, NOFF, CNOFF, ...) are read by ignoring the extra columns.
+// A header "OFF BINARY" hands the rest to read_off_binary.cpp.
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -93,9 +94,19 @@ FlatMesh read_off_buffer(const char* data, std::size_t size, const std::string& 
   const bool has_header = header.size() >= 3 && header.compare(header.size() - 3, 3, "OFF") == 0;
   if (has_header) {
     in.token();
+    if (!in.at_line_end() && in.peek_token() == "BINARY") {
+      in.token();
+      // The binary body starts right after the header line's newline.
+      if (!in.at_line_end() || (!in.done() && *in.p == '#'))
+        throw_at_line(path, in.line,
+                      "unexpected '" + in.peek_token() + "' after 'BINARY' on the header line");
+      if (!in.done()) ++in.p;  // the '\n'
+      return read_off_binary_body(data, size, static_cast<std::size_t>(in.p - data), header, path,
+                                  face_lines);
+    }
     if (!in.at_line_end() && !is_number_start(*in.p))
       throw_at_line(path, in.line,
-                    "unsupported OFF variant '" + in.peek_token() + "' (only ascii OFF is read)");
+                    "unsupported OFF variant '" + in.peek_token() + "' (ascii OFF and 'OFF BINARY' are read)");
     if (in.at_line_end()) {
       in.next_line();
       skip_to_content(in);

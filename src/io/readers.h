@@ -23,7 +23,7 @@ namespace ninety {
 // When `face_lines` is given it is filled with one entry per triangle of the
 // result: the 1-based line of the file face it came from (every triangle of
 // a split polygon gets the polygon's line), or 0 where lines mean nothing
-// (binary PLY, binary STL).
+// (binary PLY, binary OFF, binary STL).
 FlatMesh read_obj_buffer(const char* data, std::size_t size, const std::string& path,
                          std::vector<int32_t>* face_lines = nullptr);
 FlatMesh read_ply_buffer(const char* data, std::size_t size, const std::string& path,
@@ -34,6 +34,13 @@ FlatMesh read_off_buffer(const char* data, std::size_t size, const std::string& 
 // position; face lines are the "facet" lines of an ascii file, 0 for binary.
 FlatMesh read_stl_buffer(const char* data, std::size_t size, const std::string& path,
                          std::vector<int32_t>* face_lines = nullptr);
+// The body of an "OFF BINARY" file (Geomview's binary OFF), starting at
+// `body` just past the header line's newline; `keyword` is the header
+// keyword ("OFF", "COFF", "NOFF", "STOFF", ...), which says what each vertex
+// holds besides x y z. Called by read_off_buffer.
+FlatMesh read_off_binary_body(const char* data, std::size_t size, std::size_t body,
+                              const std::string& keyword, const std::string& path,
+                              std::vector<int32_t>* face_lines);
 
 // Stream front ends: slurp the stream, then parse the buffer.
 FlatMesh read_obj(std::istream& in, const std::string& path,
