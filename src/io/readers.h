@@ -23,13 +23,24 @@ namespace ninety {
 // When `face_lines` is given it is filled with one entry per triangle of the
 // result: the 1-based line of the file face it came from (every triangle of
 // a split polygon gets the polygon's line), or 0 where lines mean nothing
-// (binary PLY).
+// (binary PLY, binary OFF, binary STL).
 FlatMesh read_obj_buffer(const char* data, std::size_t size, const std::string& path,
                          std::vector<int32_t>* face_lines = nullptr);
 FlatMesh read_ply_buffer(const char* data, std::size_t size, const std::string& path,
                          std::vector<int32_t>* face_lines = nullptr);
 FlatMesh read_off_buffer(const char* data, std::size_t size, const std::string& path,
                          std::vector<int32_t>* face_lines = nullptr);
+// Binary or ascii STL (told apart by the size), corners welded by exact
+// position; face lines are the "facet" lines of an ascii file, 0 for binary.
+FlatMesh read_stl_buffer(const char* data, std::size_t size, const std::string& path,
+                         std::vector<int32_t>* face_lines = nullptr);
+// The body of an "OFF BINARY" file (Geomview's binary OFF), starting at
+// `body` just past the header line's newline; `keyword` is the header
+// keyword ("OFF", "COFF", "NOFF", "STOFF", ...), which says what each vertex
+// holds besides x y z. Called by read_off_buffer.
+FlatMesh read_off_binary_body(const char* data, std::size_t size, std::size_t body,
+                              const std::string& keyword, const std::string& path,
+                              std::vector<int32_t>* face_lines);
 
 // Stream front ends: slurp the stream, then parse the buffer.
 FlatMesh read_obj(std::istream& in, const std::string& path,
@@ -37,6 +48,8 @@ FlatMesh read_obj(std::istream& in, const std::string& path,
 FlatMesh read_ply(std::istream& in, const std::string& path,
                   std::vector<int32_t>* face_lines = nullptr);
 FlatMesh read_off(std::istream& in, const std::string& path,
+                  std::vector<int32_t>* face_lines = nullptr);
+FlatMesh read_stl(std::istream& in, const std::string& path,
                   std::vector<int32_t>* face_lines = nullptr);
 
 // The whole file as bytes; throws InputError "<path>: cannot read file: ..."
@@ -83,21 +96,6 @@ inline void parse_vertex_xyz(TextCursor& in, const std::string& path, double c[3
       throw_at_line(path, in.line, coordinate_out_of_range(in.peek_token()) + " in vertex");
     if (!std::isfinite(c[k])) throw_at_line(path, in.line, "vertex coordinate is NaN or infinite");
   }
-}
-
-// Position of the first corner that repeats an earlier corner of the same
-// polygon, or `count` when all corners differ. A repeated corner makes a
-// zero-area sliver, so every reader rejects it (naming the index as the file
-// spells it, which only the reader knows).
-inline std::size_t first_repeated_corner(const int32_t* corners, std::size_t count) {
-  if (count == 3)  // the common case, without the loops
-    return corners[1] == corners[0]                                 ? 1
-           : (corners[2] == corners[0] || corners[2] == corners[1]) ? 2
-                                                                    : 3;
-  for (std::size_t i = 1; i < count; ++i)
-    for (std::size_t j = 0; j < i; ++j)
-      if (corners[i] == corners[j]) return i;
-  return count;
 }
 
 }  // namespace ninety
