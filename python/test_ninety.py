@@ -104,8 +104,11 @@ def test_options_and_errors():
     raises(lambda: ninety.stats(V, F + 10), ninety.Error)
     bad = F.copy()
     bad[0, [0, 1]] = bad[0, [1, 0]]
-    msg = raises(lambda: ninety.remesh(V, bad), ninety.Error, "inconsistent orientation")
+    msg = raises(lambda: ninety.remesh(V, bad, strict=True), ninety.Error, "inconsistent orientation")
     assert "numbered from 1" in msg
+    # By default the flipped face is reoriented, and the report says so.
+    _, _, repaired = ninety.remesh(V, bad)
+    assert repaired["repairs"]["reoriented_faces"] == 1
     huge = F.astype(np.int64)
     huge[1, 2] = 2**40
     raises(lambda: ninety.validate(V, huge), ninety.Error, "F[1, 2]")

@@ -420,25 +420,47 @@ TEST_CASE("cli: --strict: zero-area face", "[cli]") {
                  {"bad.obj", "face 1 (vertices 1 2 3)", "zero area", "numbered from 1"});
 }
 
-TEST_CASE("cli: a face with a repeated vertex is read, counted by stats, refused by remesh's validation", "[cli]") {
-  // The readers pass such faces on (a repair step elsewhere drops and counts
-  // them); validation still refuses them, naming the face and its line.
+TEST_CASE("cli: a face with a repeated vertex is read, counted by stats, dropped by remesh, refused with --strict", "[cli]") {
+  // The readers pass such faces on; the repair drops and counts them;
+  // --strict refuses them, naming the face and its line.
   Sandbox box;
   SECTION("OBJ") {
     box.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 2\n");
     CHECK(stats_json(box, "bad.obj")["faces"].get<long long>() == 2);
-    expect_refused(box, "remesh bad.obj -o out.obj --quiet", {"bad.obj:6:", "repeated vertex"});
+    CHECK(stats_json(box, "bad.obj")["repairs"]["repeated_vertex_faces"].get<long long>() == 1);
+    expect_refused(box, "remesh bad.obj -o out.obj --quiet --strict", {"bad.obj:6:", "repeated vertex"});
+    const Result r = run(box, "remesh bad.obj -o out.obj");
+    CHECK(r.code == 0);
+    CHECK_THAT(r.err, Catch::Contains("repaired: 1 faces with a repeated vertex dropped"));
+    CHECK(stats_json(box, "out.obj")["faces"].get<long long>() == 1);
   }
   SECTION("OFF") {
     box.write("bad.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 0\n");
     CHECK(stats_json(box, "bad.off")["faces"].get<long long>() == 1);
-    expect_refused(box, "remesh bad.off -o out.obj --quiet", {"bad.off:6:", "repeated vertex"});
+    expect_refused(box, "remesh bad.off -o out.obj --quiet --strict", {"bad.off:6:", "repeated vertex"});
+    // Its only face dropped, nothing is left to remesh.
+    expect_refused(box, "remesh bad.off -o out.obj --quiet", {"bad.off", "no faces"});
   }
   SECTION("a quad with fewer than 3 distinct corners") {
     box.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 2 1\n");
     CHECK(stats_json(box, "bad.obj")["faces"].get<long long>() == 2);
-    expect_refused(box, "remesh bad.obj -o out.obj --quiet", {"bad.obj:5:", "repeated vertex"});
+    expect_refused(box, "remesh bad.obj -o out.obj --quiet --strict", {"bad.obj:5:", "repeated vertex"});
   }
+}
+
+TEST_CASE("cli: a non-manifold vertex is repaired and written back as one vertex", "[cli]") {
+  Sandbox box;
+  // Two right triangles touching only at vertex 1: a bow tie.
+  box.write("bow.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv -1 0 0\nv -1 -1 0\nf 1 2 3\nf 1 4 5\n");
+  const Result r = run(box, "remesh bow.obj -o out.obj --report report.json");
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.err, Catch::Contains("1 vertices split into their fans"));
+  const nlohmann::json stats = stats_json(box, "out.obj");
+  CHECK(stats["vertices"].get<long long>() == 5);
+  CHECK(stats["non_manifold_vertices"].get<long long>() == 1);
+  const nlohmann::json report = nlohmann::json::parse(read_bytes(box.work / "report.json"));
+  CHECK(report["repairs"]["split_vertices"].get<long long>() == 1);
+  CHECK(run(box, "check bow.obj out.obj").code == 0);
 }
 
 TEST_CASE("cli: truncated binary PLY", "[cli]") {
