@@ -77,6 +77,35 @@ TEST_CASE("e2e: dataset meshes (../shared/data/meshimp)", "[e2e][dataset]") {
   }
 }
 
+TEST_CASE("e2e: real open scan whose last triangle sits on a boundary vertex short of triangles (../shared/data/real)",
+          "[e2e][dataset]") {
+  // inspired_mesh.obj: one boundary loop, rows of near-right triangles; one
+  // boundary vertex with two triangles whose angles sum to 180.13 degrees
+  // kept a 90.13-degree triangle through 100 passes until the wedge
+  // injection gave it a third. The CLI's defaults (the hybrid schedule).
+  const std::string path = std::string(NINETY_SOURCE_DIR) + "/../shared/data/real/inspired_mesh.obj";
+  if (!test::exists(path)) {
+    WARN("skipping inspired_mesh.obj: " << path << " is not there (no ../shared beside this checkout)");
+    return;
+  }
+  const FlatMesh input = read_mesh(path);
+  RemeshOptions options;
+  options.quiet = true;
+  Remesher remesher(input, options);
+  const auto schedule = rl::make_schedule("hybrid", options.seed);
+  const RemeshReport report = remesher.run(*schedule);
+  CHECK(report.out.obtuse == 0);
+  CHECK(report.stop_reason == "non-obtuse");
+  const auto dir = test::fresh_temp_dir("e2e-real");
+  const std::string out = (dir / "out.obj").string();
+  write_mesh(out, remesher.result());
+  const ContractCheck check = check_contract(input, read_mesh(out));
+  for (const auto& v : check.violations) INFO(v);
+  CHECK(check.ok);
+  CHECK(check.max_angle <= 90.0 + 1e-9);
+  std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("engine: at the top effort a new triangle may be as sharp as the input is there", "[engine]") {
   // A 30k marching-cubes gyroid clipped to a ball (ninety gen gyroid --size
   // 30000 --seed 3) at engine seed 5, the default schedule: with creases

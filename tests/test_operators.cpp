@@ -13,6 +13,7 @@
 #include "io/read_mesh.h"
 #include "kernels/edge_flip.h"
 #include "kernels/operator.h"
+#include "kernels/wedge_injection.h"
 #include "mesh/corner_mesh_integrity.h"
 #include "operator_bench.h"
 #include "test_support.h"
@@ -939,4 +940,71 @@ TEST_CASE("operators: valence transfer removes the boundary neighbour that no fl
     return 1;
   });
   CHECK(successes >= 12);  // 16 of 16 when it was added
+}
+
+namespace {
+// A boundary corner a = 0 of 120 degrees covered by one triangle (0, 1, 2),
+// with a fan round its boundary neighbour 2 beyond the edge (1, 2): the
+// vertices 3 and 4 past 1. `far` is vertex 4.
+FlatMesh wide_corner(Vec3 far) {
+  FlatMesh f;
+  f.add_vertex(0, 0, 0);
+  f.add_vertex(1, 0, 0);
+  f.add_vertex(-0.5, std::sqrt(3.0) / 2, 0);
+  f.add_vertex(1.2, 1.0, 0);
+  f.add_vertex(far.x, far.y, far.z);
+  f.add_face(0, 1, 2);
+  f.add_face(2, 1, 3);
+  f.add_face(2, 3, 4);
+  return f;
+}
+}  // namespace
+
+TEST_CASE("operators: wedge injection splits a wide boundary corner covered by one triangle", "[operators]") {
+  // No move of a corner can fix its angle, and injection into t with one
+  // neighbour gives the new vertex four triangles; the wedge (0, 1, 3, 4, 2)
+  // round vertex 2 gives it five, and the corner two triangles of 60-ish.
+  Bench b(wide_corner({0.5, 1.8, 0}));
+  REQUIRE(bad_count(b.mesh, b.bounds.cos_max) == 1);
+  const auto sets = wedge_face_sets(b.mesh, 0);
+  REQUIRE(sets.size() == 1);
+  CHECK(sets[0] == std::vector<int32_t>{0, 1, 2});
+  const Vec3 corner = position(b.mesh, 0);
+  auto ctx = b.context();
+  RandomStream rng(7, 0);
+  REQUIRE(wedge_injection(ctx, 0, rng));
+  CHECK(check_corner_mesh(b.mesh).empty());
+  CHECK(bad_count(b.mesh, b.bounds.cos_max) == 0);
+  CHECK(b.mesh.live_vertices() == 6);
+  CHECK(b.mesh.live_faces() == 5);
+  // The corner stays where it was, on the boundary, now with two triangles.
+  CHECK(position(b.mesh, 0).x == corner.x);
+  CHECK(position(b.mesh, 0).y == corner.y);
+  CHECK(b.mesh.is_boundary_vertex(0));
+  CHECK(b.mesh.valence(0) == 2);
+  const test::MeshAngles angles = test::measure_angles(b.mesh, b.bounds.cos_max);
+  CHECK(angles.bad == 0);
+  CHECK(angles.min_angle > 0);
+  // The new vertex is inside, on the (planar) input surface.
+  const int32_t p = b.mesh.vertex_slots() - 1;
+  CHECK_FALSE(b.mesh.is_boundary_vertex(p));
+  CHECK(b.mesh.z[p] == 0.0);
+}
+
+TEST_CASE("operators: wedge injection refuses a wedge whose vertex has a straight angle, leaving the mesh as it was",
+          "[operators]") {
+  // The far vertex 4 on the line from the corner through vertex 2: the
+  // wedge's angle at 2 is 180 degrees, which two new triangles cannot split
+  // with both below 90, and 2 is a boundary vertex (it does not move).
+  const Vec3 u{-0.5, std::sqrt(3.0) / 2, 0};
+  Bench b(wide_corner(2.0 * u));
+  REQUIRE(largest_angle_corner(b.mesh, 0) == 0);
+  REQUIRE(wedge_face_sets(b.mesh, 0).size() == 1);
+  test::Snapshot before(b.mesh);
+  auto ctx = b.context();
+  for (uint64_t s = 1; s <= 8; ++s) {
+    RandomStream rng(s, 0);
+    CHECK_FALSE(wedge_injection(ctx, 0, rng));
+    CHECK(before.same_as(b.mesh));
+  }
 }

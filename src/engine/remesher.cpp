@@ -12,6 +12,7 @@
 #include "engine/spatial_order.h"
 #include "kernels/random_stream.h"
 #include "kernels/short_edge_collapse.h"
+#include "kernels/wedge_injection.h"
 #include "mesh/slot_allocator.h"
 #include "mesh/spatial_reorder.h"
 
@@ -58,6 +59,14 @@ bool attempt_with_escapes(OperatorContext& ctx, Operator op, const EffortPlan& p
   // Still stuck after several fruitless rounds: change the neighbourhood
   // without making anything worse.
   ctx.mode = AcceptMode::Strict;
+  // An angle no move of its vertex can fix (a boundary vertex short of
+  // triangles, a wide boundary corner): split it with a new vertex in a
+  // wedge of a neighbour's star (reach: two rings). Its own stream, so a
+  // failure leaves the ladder's as it was.
+  {
+    RandomStream own = rng;
+    if (mesh.face_alive(t) && wedge_injection(ctx, t, own)) return true;
+  }
   if (mesh.face_alive(t) && assisted_relocation(ctx, t, assisted_tries, rng)) return true;
   // Rigid vertices (4-valent, nearly right-angled): move the vertex and its
   // neighbours together (reach: shake_rings + 1, as shaking).
