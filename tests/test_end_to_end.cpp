@@ -77,15 +77,13 @@ TEST_CASE("e2e: dataset meshes (../shared/data/meshimp)", "[e2e][dataset]") {
   }
 }
 
-TEST_CASE("e2e: real open scan whose last triangle sits on a boundary vertex short of triangles (../shared/data/real)",
-          "[e2e][dataset]") {
-  // inspired_mesh.obj: one boundary loop, rows of near-right triangles; one
-  // boundary vertex with two triangles whose angles sum to 180.13 degrees
-  // kept a 90.13-degree triangle through 100 passes until the wedge
-  // injection gave it a third. The CLI's defaults (the hybrid schedule).
-  const std::string path = std::string(NINETY_SOURCE_DIR) + "/../shared/data/real/inspired_mesh.obj";
+namespace {
+// A mesh of ../shared/data/real with the CLI's defaults (the hybrid
+// schedule) to zero obtuse, the contract checked on the file as written.
+void real_mesh_reaches_zero(const std::string& name) {
+  const std::string path = std::string(NINETY_SOURCE_DIR) + "/../shared/data/real/" + name;
   if (!test::exists(path)) {
-    WARN("skipping inspired_mesh.obj: " << path << " is not there (no ../shared beside this checkout)");
+    WARN("skipping " << name << ": " << path << " is not there (no ../shared beside this checkout)");
     return;
   }
   const FlatMesh input = read_mesh(path);
@@ -94,6 +92,8 @@ TEST_CASE("e2e: real open scan whose last triangle sits on a boundary vertex sho
   Remesher remesher(input, options);
   const auto schedule = rl::make_schedule("hybrid", options.seed);
   const RemeshReport report = remesher.run(*schedule);
+  INFO(name << ": " << report.in.obtuse << " obtuse -> " << report.out.obtuse << " in " << report.passes
+            << " passes (" << report.stop_reason << ")");
   CHECK(report.out.obtuse == 0);
   CHECK(report.stop_reason == "non-obtuse");
   const auto dir = test::fresh_temp_dir("e2e-real");
@@ -104,6 +104,18 @@ TEST_CASE("e2e: real open scan whose last triangle sits on a boundary vertex sho
   CHECK(check.ok);
   CHECK(check.max_angle <= 90.0 + 1e-9);
   std::filesystem::remove_all(dir);
+}
+}  // namespace
+
+TEST_CASE("e2e: real meshes whose last triangles only a wedge injection clears (../shared/data/real)",
+          "[e2e][dataset]") {
+  // inspired_mesh.obj: an open scan, rows of near-right triangles; a boundary
+  // vertex with two triangles whose angles sum to 180.13 degrees kept a
+  // 90.13-degree triangle through 100 passes. beast.obj: closed, sculpted,
+  // angles down to 0.11 degrees; 5 triangles on thin sharp features (their
+  // neighbours turned 90-166 degrees away) kept up to 117.7 degrees.
+  SECTION("inspired_mesh.obj") { real_mesh_reaches_zero("inspired_mesh.obj"); }
+  SECTION("beast.obj") { real_mesh_reaches_zero("beast.obj"); }
 }
 
 TEST_CASE("engine: at the top effort a new triangle may be as sharp as the input is there", "[engine]") {
