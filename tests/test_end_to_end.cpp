@@ -77,6 +77,47 @@ TEST_CASE("e2e: dataset meshes (../shared/data/meshimp)", "[e2e][dataset]") {
   }
 }
 
+namespace {
+// A mesh of ../shared/data/real with the CLI's defaults (the hybrid
+// schedule) to zero obtuse, the contract checked on the file as written.
+void real_mesh_reaches_zero(const std::string& name) {
+  const std::string path = std::string(NINETY_SOURCE_DIR) + "/../shared/data/real/" + name;
+  if (!test::exists(path)) {
+    WARN("skipping " << name << ": " << path << " is not there (no ../shared beside this checkout)");
+    return;
+  }
+  const FlatMesh input = read_mesh(path);
+  RemeshOptions options;
+  options.quiet = true;
+  Remesher remesher(input, options);
+  const auto schedule = rl::make_schedule("hybrid", options.seed);
+  const RemeshReport report = remesher.run(*schedule);
+  INFO(name << ": " << report.in.obtuse << " obtuse -> " << report.out.obtuse << " in " << report.passes
+            << " passes (" << report.stop_reason << ")");
+  CHECK(report.out.obtuse == 0);
+  CHECK(report.stop_reason == "non-obtuse");
+  const auto dir = test::fresh_temp_dir("e2e-real");
+  const std::string out = (dir / "out.obj").string();
+  write_mesh(out, remesher.result());
+  const ContractCheck check = check_contract(input, read_mesh(out));
+  for (const auto& v : check.violations) INFO(v);
+  CHECK(check.ok);
+  CHECK(check.max_angle <= 90.0 + 1e-9);
+  std::filesystem::remove_all(dir);
+}
+}  // namespace
+
+TEST_CASE("e2e: real meshes whose last triangles only a wedge injection clears (../shared/data/real)",
+          "[e2e][dataset]") {
+  // inspired_mesh.obj: an open scan, rows of near-right triangles; a boundary
+  // vertex with two triangles whose angles sum to 180.13 degrees kept a
+  // 90.13-degree triangle through 100 passes. beast.obj: closed, sculpted,
+  // angles down to 0.11 degrees; 5 triangles on thin sharp features (their
+  // neighbours turned 90-166 degrees away) kept up to 117.7 degrees.
+  SECTION("inspired_mesh.obj") { real_mesh_reaches_zero("inspired_mesh.obj"); }
+  SECTION("beast.obj") { real_mesh_reaches_zero("beast.obj"); }
+}
+
 TEST_CASE("engine: at the top effort a new triangle may be as sharp as the input is there", "[engine]") {
   // A 30k marching-cubes gyroid clipped to a ball (ninety gen gyroid --size
   // 30000 --seed 3) at engine seed 5, the default schedule: with creases
