@@ -169,7 +169,7 @@ bool wedge_injection(OperatorContext& ctx, int32_t t, RandomStream& rng) {
   // then 180 degrees, which p must split into two, both below 90.
   for (const auto& faces : sets) {
     const int32_t u = wedge_vertex(mesh, faces);
-    if (u >= 0 && !mesh.is_boundary_vertex(u) && move_then_inject(ctx, u, faces, rng)) return true;
+    if (u >= 0 && !mesh.is_boundary_or_pinned(u) && move_then_inject(ctx, u, faces, rng)) return true;
   }
   return false;
 }
