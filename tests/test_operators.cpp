@@ -1008,3 +1008,54 @@ TEST_CASE("operators: wedge injection refuses a wedge whose vertex has a straigh
     CHECK(before.same_as(b.mesh));
   }
 }
+
+TEST_CASE("operators: wedge injection splits a triangle with its three vertices on a nearly straight boundary",
+          "[operators]") {
+  // Triangle (0, 1, 2) lies along the boundary, 177 degrees at 0 (the
+  // boundary turns 3 degrees there, below the 30 of a fixed corner); the
+  // fan round 2 beyond its inner edge (1, 2) is the wedge.
+  FlatMesh f;
+  f.add_vertex(0, 0, 0);                                           // 0
+  f.add_vertex(1, 0, 0);                                           // 1
+  f.add_vertex(-std::cos(3 * M_PI / 180), std::sin(3 * M_PI / 180), 0);  // 2
+  f.add_vertex(1.0, 1.0, 0);                                       // 3
+  f.add_vertex(0.0, 1.4, 0);                                       // 4
+  f.add_vertex(-1.1, 1.0, 0);                                      // 5
+  f.add_face(0, 1, 2);
+  f.add_face(2, 1, 3);
+  f.add_face(2, 3, 4);
+  f.add_face(2, 4, 5);
+  Bench b(f);
+  REQUIRE(largest_angle_corner(b.mesh, 0) == 0);
+  const Vec3 middle = position(b.mesh, 0);
+  auto ctx = b.context();
+  RandomStream rng(11, 0);
+  REQUIRE(wedge_injection(ctx, 0, rng));
+  CHECK(check_corner_mesh(b.mesh).empty());
+  // The triangle along the boundary is gone: its 177 degrees are split in two.
+  double worst = 0;
+  for (int32_t t = 0; t < b.mesh.face_slots(); ++t) {
+    if (!b.mesh.face_alive(t)) continue;
+    double a[3];
+    triangle_angles(position(b.mesh, b.mesh.V[3 * t]), position(b.mesh, b.mesh.V[3 * t + 1]),
+                    position(b.mesh, b.mesh.V[3 * t + 2]), a);
+    for (int32_t k = 0; k < 3; ++k)
+      if (b.mesh.V[3 * t + k] == 0) worst = std::max(worst, a[k]);
+  }
+  CHECK(worst <= 90.0);
+  // Every triangle of the new vertex is within the bounds.
+  const int32_t p = b.mesh.vertex_slots() - 1;
+  int32_t around_p = 0;
+  for (int32_t t = 0; t < b.mesh.face_slots(); ++t) {
+    if (!b.mesh.face_alive(t) || (b.mesh.V[3 * t] != p && b.mesh.V[3 * t + 1] != p && b.mesh.V[3 * t + 2] != p))
+      continue;
+    ++around_p;
+    CHECK_FALSE(is_bad_triangle(position(b.mesh, b.mesh.V[3 * t]), position(b.mesh, b.mesh.V[3 * t + 1]),
+                                position(b.mesh, b.mesh.V[3 * t + 2]), b.bounds.cos_max));
+  }
+  CHECK(around_p >= 5);
+  CHECK(b.mesh.valence(0) == 2);
+  CHECK(position(b.mesh, 0).x == middle.x);
+  CHECK(position(b.mesh, 0).y == middle.y);
+  CHECK(b.mesh.is_boundary_vertex(0));
+}
