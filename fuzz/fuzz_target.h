@@ -1,6 +1,7 @@
 // The common body of the libFuzzer targets (built with ASan + UBSan by
 // fuzz/build.sh): read bytes as a mesh file, compute its statistics,
-// validate it, hand it on. An InputError is the only acceptable failure;
+// repair it (what remesh does by default), validate it (what --strict
+// does), hand it on. An InputError is the only acceptable failure;
 // anything else (a crash, a sanitizer report, another exception, an abort)
 // is a bug, and each one found becomes a regression test in tests/.
 #pragma once
@@ -12,6 +13,7 @@
 
 #include "io/read_mesh.h"
 #include "mesh/input_error.h"
+#include "quality/mesh_repair.h"
 #include "quality/mesh_stats.h"
 #include "quality/mesh_validation.h"
 
@@ -25,6 +27,10 @@ inline std::optional<FlatMesh> read_valid_mesh(const void* data, std::size_t siz
     std::vector<int32_t> face_lines;
     FlatMesh mesh = read_mesh_buffer(static_cast<const char*>(data), size, name, &face_lines);
     compute_stats(mesh);
+    try {
+      repair_mesh(mesh, name, &face_lines);
+    } catch (const InputError&) {
+    }
     validate_mesh(mesh, name, &face_lines);
     return mesh;
   } catch (const InputError&) {

@@ -14,6 +14,8 @@
 #include "kernels/operator.h"
 #include "mesh/corner_mesh_integrity.h"
 #include "operator_bench.h"
+#include "quality/mesh_repair.h"
+#include "quality/mesh_stats.h"
 #include "test_support.h"
 
 using namespace ninety;
@@ -48,10 +50,19 @@ bool apply_move(int move, OperatorContext& ctx, int32_t t, RandomStream& rng) {
 }
 
 // Runs `rounds` rounds of every move over every bad triangle, with every
-// invariant checked after every application.
-Stats run_checked(const FlatMesh& input, int rounds, int max_attempts_per_pass, double floor = -1) {
+// invariant checked after every application; vertices with pinned[v] set
+// (a repaired mesh's, quality/mesh_repair.h) must stay where they are, and
+// every edge between two of them must stay.
+Stats run_checked(const FlatMesh& input, int rounds, int max_attempts_per_pass, double floor = -1,
+                  const std::vector<uint8_t>& pinned = {}) {
   SurfaceIndex surface(input);
   CornerMesh mesh = CornerMesh::from_flat(input);
+  mesh.pinned = pinned;
+  std::vector<std::array<int32_t, 2>> pinned_edges;
+  for (int32_t c = 0; c < mesh.face_slots() * 3; ++c) {
+    const int32_t u = mesh.V[CornerMesh::next(c)], w = mesh.V[CornerMesh::prev(c)];
+    if (mesh.is_pinned(u) && mesh.is_pinned(w) && u < w) pinned_edges.push_back({u, w});
+  }
   BoundaryTrack track;
   track.init(mesh, surface);
   AngleBounds bounds;
@@ -92,6 +103,11 @@ Stats run_checked(const FlatMesh& input, int rounds, int max_attempts_per_pass, 
         REQUIRE(after.bad <= before.bad);
         REQUIRE(after.min_angle >= floor_angle - 1e-9);
         REQUIRE(after.min_angle > 0.0);
+        for (std::size_t v = 0; v < pinned.size(); ++v)
+          if (pinned[v])
+            REQUIRE((mesh.vertex_alive(static_cast<int32_t>(v)) && mesh.x[v] == input.x[v] && mesh.y[v] == input.y[v] &&
+                     mesh.z[v] == input.z[v]));
+        for (const auto& e : pinned_edges) REQUIRE(mesh.joined(e[0], e[1]));
         // New or moved vertices lie on the input surface.
         for (int32_t v = 0; v < mesh.vertex_slots(); ++v) {
           if (!mesh.vertex_alive(v)) continue;
@@ -146,4 +162,52 @@ TEST_CASE("property: invariants after every operator at a planar survivor", "[pr
   const FlatMesh input = read_mesh(test::bundled("planar_survivor.obj"));
   const Stats s = run_checked(input, 2, 1000, 4.345);
   CHECK(s.by_move[kOperatorCount + 4] > 0);
+}
+
+TEST_CASE("property: invariants after every operator on repaired non-manifold meshes, pinned vertices kept",
+          "[property][repair]") {
+  // A bow tie of two jittered lattices and a book of three: a pinched
+  // vertex and a seam of non-manifold edges, split and pinned by the repair.
+  FlatMesh sheets;
+  RandomStream rng(7, 7);
+  for (int page = 0; page < 3; ++page) {
+    const FlatMesh lattice = test::triangle_lattice(8, 8);
+    const auto base = static_cast<int32_t>(sheets.num_vertices());
+    const double angle = 2.0943951023931953 * page;  // the pages turn about the x axis
+    for (std::size_t v = 0; v < lattice.num_vertices(); ++v) {
+      const bool spine = lattice.y[v] == 0;
+      const double y = lattice.y[v] + (spine ? 0.0 : 0.5 * (rng.uniform() - 0.5));
+      const double x = lattice.x[v] + (spine ? 0.0 : 0.5 * (rng.uniform() - 0.5));
+      sheets.add_vertex(x, y * std::cos(angle), y * std::sin(angle));
+    }
+    for (int32_t i : lattice.faces) sheets.faces.push_back(i + base);
+  }
+  // Weld the spines: equal positions, one vertex.
+  FlatMesh book;
+  std::vector<int32_t> to(sheets.num_vertices());
+  for (std::size_t v = 0; v < sheets.num_vertices(); ++v) {
+    to[v] = static_cast<int32_t>(book.num_vertices());
+    for (std::size_t w = 0; w < v; ++w)
+      if (sheets.x[w] == sheets.x[v] && sheets.y[w] == sheets.y[v] && sheets.z[w] == sheets.z[v]) {
+        to[v] = to[w];
+        break;
+      }
+    if (to[v] == static_cast<int32_t>(book.num_vertices())) book.add_vertex(sheets.x[v], sheets.y[v], sheets.z[v]);
+  }
+  for (int32_t i : sheets.faces) book.faces.push_back(to[static_cast<std::size_t>(i)]);
+  const RepairedMesh repaired = repair_mesh(book, "book");
+  REQUIRE(repaired.counts.non_manifold_edges > 0);
+  const Stats s = run_checked(repaired.mesh, 2, 1000, repaired.min_angle, repaired.pinned);
+  INFO("book: " << s.commits << " commits of " << s.attempts << " attempts, " << compute_stats(repaired.mesh).obtuse
+                << " obtuse");
+  CHECK(s.commits > 0);
+
+  const std::string beetle = std::string(NINETY_SOURCE_DIR) + "/../shared/data/real/beetle.obj";
+  if (!test::exists(beetle)) {
+    WARN("skipped beetle: " << beetle << " is absent");
+    return;
+  }
+  const RepairedMesh r = repair_mesh(read_mesh(beetle), beetle);
+  const Stats b = run_checked(r.mesh, 1, 150, r.min_angle, r.pinned);
+  CHECK(b.commits > 0);
 }
