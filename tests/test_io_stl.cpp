@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
@@ -17,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/remesher.h"
 #include "io/read_mesh.h"
 #include "io/readers.h"
 #include "io/write_mesh.h"
@@ -441,4 +443,54 @@ TEST_CASE("off binary: a polygon with a repeated corner is passed on, as in ever
   FlatMesh m = tetrahedron();
   m.faces[2] = m.faces[1];  // face 0 becomes 0 2 2
   CHECK(off(binary_off(m)).faces == m.faces);
+}
+
+// -------------------------------------------------- STL through the engine ----
+
+namespace {
+
+// The triangles as sorted triples of corner positions, sorted: equal for
+// two meshes that differ only in how they number vertices and faces.
+std::vector<std::array<std::array<double, 3>, 3>> triangles_by_position(const FlatMesh& m) {
+  std::vector<std::array<std::array<double, 3>, 3>> out;
+  for (std::size_t f = 0; f < m.num_faces(); ++f) {
+    std::array<std::array<double, 3>, 3> t;
+    for (int k = 0; k < 3; ++k) {
+      const auto v = static_cast<std::size_t>(m.faces[3 * f + k]);
+      t[static_cast<std::size_t>(k)] = {m.x[v], m.y[v], m.z[v]};
+    }
+    std::sort(t.begin(), t.end());
+    out.push_back(t);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+FlatMesh remeshed(const FlatMesh& input) {
+  RemeshOptions options;
+  options.quiet = true;
+  options.threads = 2;
+  Remesher remesher(input, options);
+  FixedSchedule schedule;
+  remesher.run(schedule);
+  return remesher.result();
+}
+
+}  // namespace
+
+TEST_CASE("stl: a mesh read from STL remeshes to the same triangles as from OBJ with the same coordinates", "[io][stl][end-to-end]") {
+  TempDir dir;
+  for (const char* name : {"dr_femur.obj", "fd_femur.obj"}) {
+    INFO(name);
+    FlatMesh mesh = read_mesh(test::bundled(name));
+    // STL holds floats: both files get the float coordinates.
+    for (auto* axis : {&mesh.x, &mesh.y, &mesh.z})
+      for (double& c : *axis) c = static_cast<double>(static_cast<float>(c));
+    write_mesh(dir.file("m.obj"), mesh);
+    write_mesh(dir.file("m.stl"), mesh);
+    const FlatMesh from_obj = remeshed(read_mesh(dir.file("m.obj")));
+    const FlatMesh from_stl = remeshed(read_mesh(dir.file("m.stl")));
+    CHECK(from_obj.num_faces() == from_stl.num_faces());
+    CHECK(triangles_by_position(from_obj) == triangles_by_position(from_stl));
+  }
 }
