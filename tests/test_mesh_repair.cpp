@@ -9,6 +9,7 @@
 #include "engine/remesher.h"
 #include "generate/open_surfaces.h"
 #include "io/read_mesh.h"
+#include "mesh/corner_mesh.h"
 #include "quality/contract_check.h"
 #include "quality/mesh_repair.h"
 #include "quality/mesh_stats.h"
@@ -264,4 +265,81 @@ TEST_CASE("repair: the refused real meshes pass the contract", "[repair][end-to-
     for (const auto& v : check.violations) INFO(v);
     CHECK(check.ok);
   }
+}
+
+namespace {
+
+// dr_femur with `caps` zero-area caps (an edge split at its midpoint in one
+// of its faces, the cap closing the T-junction) and `needles` pairs of
+// needles (an interior vertex split into two at the same place, half its
+// fan each, the two needles closing the gaps), at vertices far apart.
+FlatMesh femur_with_degenerate_faces(int caps, int needles) {
+  FlatMesh m = read_mesh(test::bundled("dr_femur.obj"));
+  const CornerMesh cm = CornerMesh::from_flat(m);
+  std::vector<uint8_t> used(m.num_vertices(), 0);
+  auto far_from_others = [&](std::initializer_list<int32_t> vs) {
+    for (int32_t v : vs) {
+      std::vector<int32_t> corners;
+      cm.corners_around(v, corners);
+      if (used[static_cast<std::size_t>(v)]) return false;
+      for (int32_t c : corners)
+        if (used[static_cast<std::size_t>(cm.V[CornerMesh::next(c)])]) return false;
+    }
+    return true;
+  };
+  auto mark = [&](int32_t v) {
+    std::vector<int32_t> corners;
+    cm.corners_around(v, corners);
+    used[static_cast<std::size_t>(v)] = 1;
+    for (int32_t c : corners) used[static_cast<std::size_t>(cm.V[CornerMesh::next(c)])] = 1;
+  };
+  const int32_t step = cm.face_slots() / (caps + needles + 1);
+  int made_caps = 0, made_needles = 0;
+  for (int32_t t = 0; t < cm.face_slots() && (made_caps < caps || made_needles < needles); t += step) {
+    const int32_t a = cm.V[3 * t], b = cm.V[3 * t + 1], c = cm.V[3 * t + 2];
+    if (!far_from_others({a, b, c})) continue;
+    mark(a), mark(b), mark(c);
+    if (made_caps < caps) {  // face t = (a, b, c): split ab at its midpoint m
+      const auto mid = static_cast<int32_t>(m.num_vertices());
+      m.add_vertex(0.5 * (m.x[a] + m.x[b]), 0.5 * (m.y[a] + m.y[b]), 0.5 * (m.z[a] + m.z[b]));
+      m.faces[3 * t + 1] = mid;  // (a, m, c)
+      m.add_face(mid, b, c);
+      m.add_face(a, b, mid);  // the cap
+      ++made_caps;
+    } else {  // vertex a split into a and a2, half its fan each
+      std::vector<int32_t> corners;
+      cm.corners_around(a, corners);
+      const std::size_t k = corners.size(), h = k / 2;
+      const auto a2 = static_cast<int32_t>(m.num_vertices());
+      m.add_vertex(m.x[a], m.y[a], m.z[a]);
+      for (std::size_t i = h; i < k; ++i) m.faces[corners[i]] = a2;
+      // Corner i's face is (a, r_i, r_i+1); the gaps are at r_h and r_0.
+      const int32_t rh = cm.V[CornerMesh::next(corners[h])], r0 = cm.V[CornerMesh::next(corners[0])];
+      m.add_face(a, rh, a2);
+      m.add_face(r0, a2, a);
+      ++made_needles;
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("repair: caps and needles in a real mesh are removed and it reaches zero, nothing dropped",
+          "[repair][end-to-end]") {
+  const FlatMesh input = femur_with_degenerate_faces(12, 8);
+  const RepairedMesh r = repair_mesh(input, "femur");
+  require_engine_ready(r);
+  CHECK(r.counts.zero_area_faces == 12 + 2 * 8);
+  CHECK(r.counts.caps_flipped == 12);
+  CHECK(r.counts.needles_collapsed == 8);
+  CHECK(r.counts.zero_area_left == 0);
+  CHECK(r.pinned.empty());
+  RemeshReport report;
+  const FlatMesh out = remesh_repaired(input, report);
+  CHECK(report.out.obtuse == 0);
+  const ContractCheck check = check_contract(input, out);
+  for (const auto& v : check.violations) INFO(v);
+  CHECK(check.ok);
+  CHECK(check.max_reverse_distance < 1e-2);
 }
