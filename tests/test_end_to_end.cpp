@@ -170,3 +170,9 @@ TEST_CASE("engine: on_progress reports within every pass and ends at the pass's 
   CHECK(mismatched == 0);
   CHECK(unordered == 0);
 }
+
+TEST_CASE("e2e: the clean real meshes reach zero with the contract held (../shared/data/real)", "[e2e][dataset]") {
+  for (const char* name : {"rocker-arm.obj", "snail.obj", "horse_quad.obj", "bump-domain.obj", "bumpy.off",
+                           "decimated-knight.off", "intersection_quads.off"})
+    SECTION(name) { real_mesh_reaches_zero(name); }
+}
