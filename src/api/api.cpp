@@ -187,8 +187,12 @@ Report run(FlatMesh input, const Options& options, std::vector<double>& V_out,
       options.on_progress(info);
     };
   if (options.should_stop) remesher.should_stop = options.should_stop;
-  const RemeshReport r = remesher.run(*schedule);
-  from_flat(weld_repaired(remesher.result(), remesher.result_index_of_input_vertices(), repaired), V_out, F_out);
+  RemeshReport r = remesher.run(*schedule);
+  const FlatMesh welded = weld_repaired(remesher.result(), remesher.result_index_of_input_vertices(), repaired);
+  // A split vertex's copies are one vertex in the result, as in the input.
+  r.in.vertices -= repaired.counts.vertex_copies;
+  r.out.vertices = static_cast<int64_t>(welded.num_vertices());
+  from_flat(welded, V_out, F_out);
   Report out = report(r);
   for (const auto& [name, count] : repair_counts_by_name(repaired.counts)) out.repairs[name] = count;
   return out;

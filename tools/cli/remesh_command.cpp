@@ -156,7 +156,11 @@ int remesh_command(int argc, char** argv) {
   };
   RemeshReport report = remesher.run(*schedule);
 
-  write_mesh(out, weld_repaired(remesher.result(), remesher.result_index_of_input_vertices(), repaired));
+  const FlatMesh written = weld_repaired(remesher.result(), remesher.result_index_of_input_vertices(), repaired);
+  // A split vertex's copies are one vertex in the files, as in the input.
+  report.in.vertices -= repaired.counts.vertex_copies;
+  report.out.vertices = static_cast<int64_t>(written.num_vertices());
+  write_mesh(out, written);
   if (!report_path.empty()) {
     nlohmann::json json = report_to_json(report);
     json["repairs"] = repairs_to_json(repaired.counts);
