@@ -140,7 +140,8 @@ ContractCheck check_contract(const FlatMesh& raw_input, const FlatMesh& output, 
   // No defect the input did not have; a clean input gives an oriented manifold.
   if (raw_out.non_manifold_edges > raw_in.non_manifold_edges ||
       raw_out.non_manifold_vertices > raw_in.non_manifold_vertices ||
-      raw_out.inconsistent_edges > 0 || repaired_output.counts.zero_area_faces > 0 ||
+      raw_out.inconsistent_edges > 0 ||
+      repaired_output.counts.zero_area_faces > repaired_input.counts.zero_area_left ||
       repaired_output.counts.duplicate_faces > 0)
     violate(c, raw_in.non_manifold_edges || raw_in.non_manifold_vertices
                    ? "the output has defects the input does not have"
