@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "mesh/input_error.h"
+#include "mesh/sort_distinct.h"
 #include "mesh/vec3.h"
 #include "quality/angles.h"
 #include "quality/mesh_validation.h"
@@ -42,8 +43,20 @@ std::vector<SideUse> side_uses(const std::vector<int32_t>& faces) {
       const int32_t a = faces[3 * f + k], b = faces[3 * f + (k + 1) % 3];
       uses[3 * f + k] = {edge_key(a, b), static_cast<uint32_t>(f), k, a < b};
     }
-  std::sort(uses.begin(), uses.end());
+  sort_distinct(uses);  // (key, face, side) is unique
   return uses;
+}
+
+// The uses after the faces with flip[f] set were reversed: (a, b, c) became
+// (a, c, b), so side 0 is the old side 2 and side 2 the old side 0, each
+// walked the other way; the order by (key, face, side) stays, as a face
+// uses an edge once.
+void reverse_uses(std::vector<SideUse>& uses, const std::vector<uint8_t>& flip) {
+  for (SideUse& u : uses)
+    if (flip[u.face]) {
+      u.side = static_cast<uint8_t>(u.side == 1 ? 1 : 2 - u.side);
+      u.forward = !u.forward;
+    }
 }
 
 // Calls group(first, count) for each run of uses of one edge.
@@ -86,7 +99,7 @@ int64_t drop_repeated_and_duplicate_faces(FlatMesh& mesh, int64_t& repeated) {
     std::sort(t.begin(), t.end());
     sorted.push_back({t, static_cast<uint32_t>(f)});
   }
-  std::sort(sorted.begin(), sorted.end());
+  sort_distinct(sorted);  // the face index makes each entry unique
   int64_t duplicates = 0;
   for (std::size_t i = 1; i < sorted.size(); ++i)
     if (sorted[i].first == sorted[i - 1].first) keep[sorted[i].second] = 0, ++duplicates;
@@ -192,9 +205,8 @@ void remove_zero_area_faces(FlatMesh& mesh, RepairCounts& counts) {
 // Rule 4: a flip per face (1 = reverse it), each sheet (faces joined across
 // edges of two faces) oriented as most of its faces are. The edges where a
 // sheet's orientations meet come back in `seams`, sorted.
-std::vector<uint8_t> orient_sheets(const FlatMesh& mesh, std::vector<EdgeKey>& seams) {
+std::vector<uint8_t> orient_sheets(const FlatMesh& mesh, const std::vector<SideUse>& uses, std::vector<EdgeKey>& seams) {
   const std::size_t m = mesh.num_faces();
-  const std::vector<SideUse> uses = side_uses(mesh.faces);
   // across[3f + k]: the side of the face across side k of f, -1 if none.
   std::vector<int64_t> across(3 * m, -1);
   for_each_edge(uses, [&](const SideUse* u, std::size_t count) {
@@ -240,7 +252,7 @@ std::vector<uint8_t> orient_sheets(const FlatMesh& mesh, std::vector<EdgeKey>& s
 // Rules 5 and 6 on an oriented face list: the corners joined across edges
 // of exactly two oppositely walking faces (not seams) form the fans; each
 // fan of a vertex after its first gets a new vertex.
-void split_fans(RepairedMesh& out, const std::vector<EdgeKey>& orientation_seams) {
+void split_fans(RepairedMesh& out, const std::vector<SideUse>& uses, const std::vector<EdgeKey>& orientation_seams) {
   FlatMesh& mesh = out.mesh;
   const std::size_t m = mesh.num_faces(), n = mesh.num_vertices();
   std::vector<uint32_t> parent(3 * m);
@@ -254,7 +266,6 @@ void split_fans(RepairedMesh& out, const std::vector<EdgeKey>& orientation_seams
     if (a != b) parent[std::max(a, b)] = std::min(a, b);
   };
   std::vector<uint32_t> seam_corners;  // the corners at both ends of every seam side
-  const std::vector<SideUse> uses = side_uses(mesh.faces);
   for_each_edge(uses, [&](const SideUse* u, std::size_t count) {
     const bool seam = count > 2 || (count == 2 && (u[0].forward == u[1].forward ||
                                                     std::binary_search(orientation_seams.begin(),
@@ -352,15 +363,17 @@ RepairedMesh repair_mesh(FlatMesh input, const std::string& source, const std::v
   counts.duplicate_faces = drop_repeated_and_duplicate_faces(input, counts.repeated_vertex_faces);
   remove_zero_area_faces(input, counts);
   std::vector<EdgeKey> seams;
-  const std::vector<uint8_t> flip = orient_sheets(input, seams);
+  std::vector<SideUse> uses = side_uses(input.faces);
+  const std::vector<uint8_t> flip = orient_sheets(input, uses, seams);
   counts.orientation_seams = static_cast<int64_t>(seams.size());
   for (std::size_t f = 0; f < flip.size(); ++f)
     if (flip[f]) {
       std::swap(input.faces[3 * f + 1], input.faces[3 * f + 2]);
       ++counts.reoriented_faces;
     }
+  reverse_uses(uses, flip);
   out.mesh = std::move(input);
-  split_fans(out, seams);
+  split_fans(out, uses, seams);
   if (out.mesh.num_faces() == 0) throw InputError(source + ": mesh has no faces once its degenerate faces are dropped");
   out.min_angle = smallest_angle_of_faces_with_area(out.mesh);
   return out;
