@@ -19,8 +19,10 @@
 #include "generate/jitter.h"
 #include "generate/marching_cubes.h"
 #include "generate/open_surfaces.h"
+#include "generate/punch_holes.h"
 #include "generate/rng.h"
 #include "generate/subdivide.h"
+#include "quality/mesh_stats.h"
 
 using ninety::FlatMesh;
 namespace gen = ninety::generate;
@@ -634,4 +636,26 @@ TEST_CASE("generate: marching cubes throughput at about a million triangles", "[
   const double s = std::chrono::duration<double>(t1 - t0).count();
   std::printf("marching cubes sphere res 390: %zu triangles in %.3f s\n", m.num_faces(), s);
   CHECK(m.num_faces() > 900000);
+}
+
+TEST_CASE("generate: punched holes open a closed sphere with ragged rims, the same per seed", "[generate]") {
+  const FlatMesh sphere = gen::shape_by_triangle_count(gen::Shape::Sphere, 8000, 1);
+  FlatMesh a = sphere, b = sphere, c = sphere;
+  gen::punch_holes(a, 12, 30, 5);
+  gen::punch_holes(b, 12, 30, 5);
+  gen::punch_holes(c, 12, 30, 6);
+  CHECK(a.faces == b.faces);
+  CHECK(a.x == b.x);
+  CHECK(a.faces != c.faces);
+  const ninety::MeshStats s = ninety::compute_stats(a);
+  CHECK(s.faces < sphere.num_faces());
+  CHECK(s.faces >= sphere.num_faces() - 12 * 30);
+  CHECK(s.boundary_loops > 0);
+  CHECK(s.isolated_vertices == 0);
+  FlatMesh none = sphere;
+  gen::punch_holes(none, 0, 30, 5);
+  CHECK(none.faces == sphere.faces);
+  FlatMesh all = sphere;
+  gen::punch_holes(all, 1, 1000000, 5);
+  CHECK(all.num_faces() == 1);
 }

@@ -1,6 +1,7 @@
 // `ninety gen KIND --size N -o OUT`: generated meshes for tests and
 // benchmarks (see tools/generate): marching-cubes isosurfaces of implicit
-// shapes, jittered subdivisions of a given mesh, and open surfaces.
+// shapes, jittered subdivisions of a given mesh, and open surfaces; any of
+// them with holes punched (--holes N, up to --hole-faces faces each).
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -10,6 +11,7 @@
 #include "generate/implicit_shapes.h"
 #include "generate/jitter.h"
 #include "generate/open_surfaces.h"
+#include "generate/punch_holes.h"
 #include "generate/subdivide.h"
 #include "io/read_mesh.h"
 #include "io/write_mesh.h"
@@ -50,16 +52,20 @@ FlatMesh generate_kind(const std::string& kind, std::size_t size, uint64_t seed,
 }  // namespace
 
 int gen_command(int argc, char** argv) {
-  Arguments args(argc, argv, 2, {"output", "size", "seed", "jitter", "input"}, {});
+  Arguments args(argc, argv, 2, {"output", "size", "seed", "jitter", "input", "holes", "hole-faces"}, {});
   if (args.positional().size() != 1) throw InputError("gen needs a kind (ninety gen KIND --size N -o OUT)");
   const std::string out = args.text("output", "");
   if (out.empty()) throw InputError("gen needs an output file: -o OUT");
   const auto size = static_cast<std::size_t>(args.integer("size", 100000, 8, 400000000));
   const uint64_t seed = args.unsigned_integer("seed", 1);
   const double jitter = args.number("jitter", 0.0, 0.0, 0.45);
+  const int holes = static_cast<int>(args.integer("holes", 0, 0, 10000000));
+  const int hole_faces = static_cast<int>(args.integer("hole-faces", 40, 1, 10000000));
   if (args.has("input")) check_output_differs_from_input(args.text("input", ""), out);
   FlatMesh mesh = generate_kind(args.positional()[0], size, seed, args);
   if (jitter > 0) generate::jitter_vertices(mesh, jitter, seed);
+  // Then an open scan's holes, on any kind.
+  if (holes > 0) generate::punch_holes(mesh, holes, hole_faces, seed);
   write_mesh(out, mesh);
   std::printf("%s: %zu vertices, %zu triangles\n", out.c_str(), mesh.num_vertices(), mesh.num_faces());
   return 0;
