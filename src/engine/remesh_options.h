@@ -38,6 +38,15 @@ struct RemeshOptions {
   int assisted_tries = 6;  // moves tried per neighbour in an assisted relocation
   int sweeps_per_pass = 4;  // a pass retries what its own edits touched, at most this many sweeps in all
   double sweep_success_share = 0.1;  // ... while a sweep fixes at least this share of its attempts
+  // Whether a resisting triangle gets the costly escapes (wedge injection,
+  // assisted and joint relocation, valence transfer, the sliver collapse)
+  // in every sweep of a pass, or only in the first. A later sweep retries
+  // the triangles the pass's own edits touched, mostly by the shaking that
+  // ended their failed first attempt: the operator and the cheap retries get
+  // the fresh chance there (and shaking still runs), while the escapes
+  // cost a few milliseconds each and won 3-6% of their calls (beast: 2,600
+  // of them won 118). Off: beast 13 -> 12 rounds, CPU 21 s -> 15 s (README).
+  bool escapes_every_sweep = false;
   // Sweeps of centroid smoothing over the vertices of the bad triangles
   // before the first pass's operator (0: none, and no clean-up before
   // them either). See the README for what 0..6 do on marching-cubes meshes

@@ -46,8 +46,11 @@ void smallest_cosines(const CornerMesh& mesh, const int32_t* faces, std::size_t 
 // One candidate's attempt: its operator, then the escapes its effort plan
 // allows, in order of cost. True when the triangle is no longer bad;
 // `shaken` when the last resort moved vertices (which may leave it bad).
+// Without `escapes`, a shaking plan goes from the cheap retries straight to
+// the shaking (see RemeshOptions::escapes_every_sweep); `escaped` says
+// whether the costly escapes ran.
 bool attempt_with_escapes(OperatorContext& ctx, Operator op, const EffortPlan& plan, int32_t t, double cos_bad,
-                          int assisted_tries, RandomStream& rng, bool& shaken) {
+                          int assisted_tries, bool escapes, RandomStream& rng, bool& shaken, bool& escaped) {
   CornerMesh& mesh = ctx.mesh;
   auto still_bad = [&] { return mesh.face_alive(t) && smallest_cosine(mesh, t) < cos_bad; };
   bool ok = apply_operator(op, ctx, t, rng);
@@ -60,6 +63,13 @@ bool attempt_with_escapes(OperatorContext& ctx, Operator op, const EffortPlan& p
   // Still stuck after several fruitless rounds: change the neighbourhood
   // without making anything worse.
   ctx.mode = AcceptMode::Strict;
+  if (!escapes) {
+    if (!mesh.face_alive(t)) return false;
+    shaken = true;
+    shake_neighbourhood(ctx, t, plan.shake_rings, rng);
+    return mesh.face_alive(t) && smallest_cosine(mesh, t) >= cos_bad;
+  }
+  escaped = true;
   // An angle no move of its vertex can fix (a boundary vertex short of
   // triangles, a wide boundary corner): split it with a new vertex in a
   // wedge of a neighbour's star (reach: two rings). Its own stream, so a
@@ -446,7 +456,7 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
   std::vector<int32_t> member_faces, visit;  // one class: faces, attempt order
   std::vector<int32_t> class_start, class_members;  // one coloring: group indices by color
   struct Outcome {
-    uint8_t ok = 0, edited = 0, changed = 0;
+    uint8_t ok = 0, edited = 0, changed = 0, escaped = 0;
     int64_t darts = 0;
     std::vector<int32_t> spare_faces, spare_vertices;
     int32_t face_change = 0, vertex_change = 0;
@@ -595,9 +605,12 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
               OperatorContext ctx{mesh_, *surface_, boundary_, plan.bounds, plan.sampler, AcceptMode::Strict,
                                   plan.wide_for(op_t), 0, &slots};
               RandomStream rng(options_.seed, sweep_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op_t));
-              bool shaken = false;
-              const bool ok = attempt_with_escapes(ctx, op_t, plan, t, cos_bad, options_.assisted_tries, rng, shaken);
+              bool shaken = false, escaped = false;
+              const bool escapes = sweep == 0 || options_.escapes_every_sweep;
+              const bool ok = attempt_with_escapes(ctx, op_t, plan, t, cos_bad, options_.assisted_tries, escapes, rng,
+                                                   shaken, escaped);
               o.ok = ok;
+              o.escaped = escaped;
               o.edited = slots.edited();
               // A failed move leaves the mesh bit-identical; shaking may move
               // vertices and still leave the triangle bad.
@@ -626,6 +639,7 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
             by_op.successes += o.ok;
             ++result.counters.attempts;
             result.counters.successes += o.ok;
+            (sweep == 0 ? result.escape_runs_first_sweep : result.escape_runs_later_sweeps) += o.escaped;
             report_.darts += o.darts - 1;
             if (chooser) chooser->attempted(mesh_, i, ops[i], o.ok != 0, o.darts - 1);
             if (o.ok)

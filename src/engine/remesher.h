@@ -54,6 +54,9 @@ struct PassResult {
   int64_t obtuse_before = 0, obtuse_after = 0;
   OperatorCounters counters;
   std::array<OperatorCounters, kOperatorCount> by_operator{};  // the same, split by operator
+  // Attempts that went on to the costly escapes (RemeshOptions::escapes_every_sweep),
+  // in the pass's first sweep and in its later ones.
+  int64_t escape_runs_first_sweep = 0, escape_runs_later_sweeps = 0;
 };
 
 // Angle statistics of a mesh's live triangles (in parallel, deterministic).
