@@ -34,7 +34,8 @@ bool merged_triangle_fits(const CornerMesh& mesh, const VoidRegion& fan, const A
 
 bool remove_boundary_vertex_on_trial(CornerMesh& mesh, int32_t v, BoundaryRemovalRecord& record) {
   VoidRegion fan;
-  if (!mesh.is_boundary_vertex(v) || !build_boundary_fan(mesh, v, fan) || fan.faces.size() != 2) return false;
+  // A pinned vertex (a seam end or a split copy of the repair) never goes.
+  if (mesh.is_pinned(v) || !mesh.is_boundary_vertex(v) || !build_boundary_fan(mesh, v, fan) || fan.faces.size() != 2) return false;
   const int32_t r0 = fan.ring[0], r1 = fan.ring[1], r2 = fan.ring[2];
   const Vec3 pv = position(mesh, v), p0 = position(mesh, r0), p2 = position(mesh, r2);
   if (dot(normalized(pv - p2), normalized(p0 - pv)) < std::cos(kStraightTurn * kDegree)) return false;
@@ -99,6 +100,7 @@ void commit_boundary_removal(OperatorContext& ctx, const BoundaryRemovalRecord& 
 bool remove_boundary_vertex(OperatorContext& ctx, int32_t v, RandomStream& rng) {
   CornerMesh& mesh = ctx.mesh;
   VoidRegion fan;
+  if (mesh.is_pinned(v)) return false;  // a seam end or split copy never goes
   if (!build_boundary_fan(mesh, v, fan) || fan.faces.size() != 2) return false;
   // The fan is (r0, r1, v), (r1, r2, v); the boundary runs r2 -> v -> r0.
   const int32_t r0 = fan.ring[0], r1 = fan.ring[1], r2 = fan.ring[2];

@@ -11,6 +11,7 @@
 
 #include "generate/implicit_shapes.h"
 #include "io/read_mesh.h"
+#include "kernels/boundary_removal.h"
 #include "kernels/edge_flip.h"
 #include "kernels/operator.h"
 #include "kernels/wedge_injection.h"
@@ -626,6 +627,20 @@ TEST_CASE("operators: a two-triangle vertex on a straight boundary is removed", 
     RandomStream rng(2, 0);
     CHECK_FALSE(remove_boundary_vertex(ctx, 1, rng));
     CHECK_FALSE(remove_boundary_vertex(ctx, 0, rng));  // one triangle only
+    CHECK(before.same_as(b.mesh));
+  }
+  {
+    // Pinned (a seam end or split copy of the repair): never removed, on
+    // trial or for good, though it would be otherwise.
+    Bench b(strip(1.1, 1.4));
+    b.mesh.pinned.assign(static_cast<std::size_t>(b.mesh.vertex_slots()), 0);
+    b.mesh.pinned[1] = 1;
+    test::Snapshot before(b.mesh);
+    auto ctx = b.context();
+    RandomStream rng(2, 0);
+    CHECK_FALSE(remove_boundary_vertex(ctx, 1, rng));
+    BoundaryRemovalRecord record;
+    CHECK_FALSE(remove_boundary_vertex_on_trial(b.mesh, 1, record));
     CHECK(before.same_as(b.mesh));
   }
 }
