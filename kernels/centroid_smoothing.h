@@ -15,7 +15,7 @@
 // A move costs up to eight closest-point queries and no dart. On
 // marching-cubes meshes, where the operators' darts spend most of a run,
 // four sweeps of it over the vertices of the obtuse triangles fix four in
-// five of them (see Remesher::smooth_bad_neighbourhoods and the README).
+// five of them (see Remesher::smooth_bad_neighbourhoods and docs/benchmarks.md).
 #pragma once
 #include <cstdint>
 

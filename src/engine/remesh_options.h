@@ -25,7 +25,7 @@ struct RemeshOptions {
   // drops). 0, from the first attempt: on marching-cubes meshes the first
   // relocation pass then left 16% of the obtuse triangles, not 44%, and a
   // 1M sphere took 52 s, not 84-91 s (both with failures_per_effort at 5);
-  // the data set is level (README).
+  // the data set is level (docs/benchmarks.md).
   int stuck_rounds_before_relaxing = 0;
   int stuck_rounds_before_shaking = 4;   // then assisted relocations and random non-worsening moves around survivors
   // A triangle that has failed this many attempts gets one more effort level
@@ -45,17 +45,17 @@ struct RemeshOptions {
   // ended their failed first attempt: the operator and the cheap retries get
   // the fresh chance there (and shaking still runs), while the escapes
   // cost a few milliseconds each and won 3-6% of their calls (beast: 2,600
-  // of them won 118). Off: beast 13 -> 12 rounds, CPU 21 s -> 15 s (README).
+  // of them won 118). Off: beast 13 -> 12 rounds, CPU 21 s -> 15 s (docs/benchmarks.md).
   bool escapes_every_sweep = false;
   // Sweeps of centroid smoothing over the vertices of the bad triangles
   // before the first pass's operator (0: none, and no clean-up before
-  // them either). See the README for what 0..6 do on marching-cubes meshes
+  // them either). See docs/benchmarks.md for what 0..6 do on marching-cubes meshes
   // and the data set.
   int smoothing_sweeps = 4;
   // The clean-up before those sweeps collapses the short edge of each
   // triangle near a bad one whose smallest angle is below this (0: none).
   // 3 degrees: on the 27 generated meshes 6 was slower and left a
-  // triangle; see the README.
+  // triangle; see docs/benchmarks.md.
   double sliver_degrees = 3.0;
   double vertex_budget = 0.04;  // ejections stop below (1 - b), injections above (1 + b) times the input's vertices
 };
