@@ -19,15 +19,18 @@ struct RemeshOptions {
   int threads = 0;                // 0 = all cores
   bool quiet = false;             // no progress line on stderr
   SamplerOptions sampler;
-  int stuck_rounds_before_flipping = 1;  // rounds without progress before flip-then-relocate
-  // Rounds without progress before a failed strict attempt is retried in
+  // The effort levels (engine/effort_ladder.h; named for the rounds they
+  // once counted) from which flip-then-relocate, the improving retry and
+  // the escapes are tried.
+  int stuck_rounds_before_flipping = 1;  // effort from which flip-then-relocate
+  // The effort from which a failed strict attempt is retried in
   // the partial-improvement mode (commit when the patch's obtuse count
   // drops). 0, from the first attempt: on marching-cubes meshes the first
   // relocation pass then left 16% of the obtuse triangles, not 44%, and a
   // 1M sphere took 52 s, not 84-91 s (both with failures_per_effort at 5);
   // the data set is level (docs/benchmarks.md).
   int stuck_rounds_before_relaxing = 0;
-  int stuck_rounds_before_shaking = 4;   // then assisted relocations and random non-worsening moves around survivors
+  int stuck_rounds_before_shaking = 4;   // effort from which the escapes and the shaking run around survivors
   // A triangle that has failed this many attempts gets one more effort level
   // than the round's, on its own (0: the round's effort for all). 2, was 5:
   // with the improving retry from the start, escalating sooner ends

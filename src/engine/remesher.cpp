@@ -334,11 +334,6 @@ int patch_rings(Operator op, bool wide, int shake_rings) {
   return rings;
 }
 
-int Remesher::top_effort() const {
-  return std::max({8, options_.stuck_rounds_before_flipping, options_.stuck_rounds_before_relaxing,
-                   options_.stuck_rounds_before_shaking + 3});
-}
-
 int Remesher::effort_for(int32_t t) const {
   int e = state_.effort;
   if (options_.failures_per_effort > 0) e = std::max(e, history_.failures(mesh_, t) / options_.failures_per_effort);
@@ -350,43 +345,8 @@ int Remesher::effort_for(int32_t t) const {
   // same minimum angles and survivors, 150 s against 165 s, the longest
   // tails shortest (a torus 9.3 -> 2.5 s); the 20M sphere reached zero in
   // 63 rounds where it had kept 2 triangles through 100.
-  const int top = top_effort();
+  const int top = top_effort(options_);
   return e <= top ? e : std::min(e % (2 * top + 1), top);
-}
-
-EffortPlan Remesher::plan_for(int effort) const {
-  EffortPlan plan;
-  // More darts, refinement levels and successes, up to three doublings.
-  plan.sampler = options_.sampler;
-  const int boost = std::min(effort, 3);
-  plan.sampler.darts <<= boost;
-  plan.sampler.levels += boost;
-  plan.sampler.successes += boost;
-  plan.flip = effort >= options_.stuck_rounds_before_flipping;
-  plan.relax = effort >= options_.stuck_rounds_before_relaxing;
-  plan.shake = effort >= options_.stuck_rounds_before_shaking;
-  // The longer a triangle resists, the wider the shaken neighbourhood.
-  plan.shake_rings = effort >= options_.stuck_rounds_before_shaking + 3 ? 2 : 1;
-  plan.wide = effort >= 1;
-  // The clean-up's collapse as a last resort, on wider triangles than the
-  // clean-up's slivers: 15 degrees, where 6 left the 27 generated meshes'
-  // survivors as they were (2 of 216 runs; 1 with 15). Off with the clean-up's.
-  plan.sliver_degrees = plan.shake_rings >= 2 && options_.sliver_degrees > 0 ? kResistingSliverDegrees : 0.0;
-  // The attractor and repeller pull a whole ring for every void they try,
-  // so their wider voids (three times as many) wait one level more.
-  plan.wide_pulls = effort >= 2;
-  // Stuck triangles sit on sharp features more often than not: allow the new
-  // triangles to turn further from the removed ones (never a flip), and at
-  // the top to be as sharp against a neighbour as the input itself is there
-  // (thin needles and gyroid saddles; AngleBounds::input_creases).
-  plan.bounds = bounds_;
-  if (effort >= 3) {
-    plan.bounds.fold_angle = effort >= 8 ? 80.0 : 65.0;
-    plan.bounds.crease_angle = effort >= 8 ? 85.0 : 75.0;
-    if (effort >= 8) plan.bounds.input_creases = surface_.get();
-    plan.bounds.finalize();
-  }
-  return plan;
 }
 
 PassResult Remesher::run_pass(Operator op, PatchChooser* chooser) {
@@ -418,7 +378,7 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
   // The effort each candidate gets: the round's, or more for a triangle
   // that has failed a whole round of operators on its own (FailureHistory).
   std::vector<EffortPlan> plans;
-  for (int e = 0; e <= top_effort(); ++e) plans.push_back(plan_for(e));
+  for (int e = 0; e <= top_effort(options_); ++e) plans.push_back(plan_for(e));
   const uint64_t pass_key = static_cast<uint64_t>(state_.operator_pass);
   // Keep the vertex count near the input's: a remesher that halves or
   // doubles the mesh has changed the user's resolution. The vertices the

@@ -12,6 +12,7 @@
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
 
+#include "engine/effort_ladder.h"
 #include "engine/failure_history.h"
 #include "engine/patch_selection.h"
 #include "engine/remesh_options.h"
@@ -63,26 +64,6 @@ struct PassResult {
 QualitySummary summarize(const CornerMesh& mesh, double max_angle);
 // The slots of the live triangles with an angle above max_angle, in order.
 std::vector<int32_t> bad_face_slots(const CornerMesh& mesh, double max_angle);
-
-// The escape's threshold (EffortPlan::sliver_degrees) for triangles that resist.
-constexpr double kResistingSliverDegrees = 15.0;
-
-// What an attempt may do at a given effort (see Remesher::plan_for).
-struct EffortPlan {
-  SamplerOptions sampler;
-  AngleBounds bounds;
-  bool flip = false, relax = false, shake = false, wide = false;
-  bool wide_pulls = false;  // wide voids, and dart-thrown pulls, for the attractor and repeller
-  int shake_rings = 1;
-  // Collapse the short edges of thin triangles beside it whose smallest
-  // angle is below this (0: not); reach three rings, so only with
-  // shake_rings >= 2.
-  double sliver_degrees = 0;
-  // Whether `op` uses wide voids at this level (the pulls have their own).
-  bool wide_for(Operator op) const {
-    return op == Operator::AttractorEjection || op == Operator::RepellerInjection ? wide_pulls : wide;
-  }
-};
 
 class Remesher {
  public:
@@ -141,10 +122,9 @@ class Remesher {
 
  private:
   bool out_of_time() const;
-  // The sampler budget, relaxations and escapes of an attempt at `effort`.
-  EffortPlan plan_for(int effort) const;
-  // Every escalation of plan_for is reached at this effort; higher plans the same.
-  int top_effort() const;
+  // The sampler budget, relaxations and escapes of an attempt at `effort`
+  // (engine/effort_ladder.h).
+  EffortPlan plan_for(int effort) const { return effort_plan(effort, options_, bounds_, surface_.get()); }
   PassResult run_pass_here(Operator op, PatchChooser* chooser);
   // Before the first pass's operator: sweeps of centroid smoothing
   // (kernels/centroid_smoothing.h) over the vertices of the bad triangles,
