@@ -17,27 +17,13 @@
 #include "io/readers.h"
 #include "io/write_mesh.h"
 #include "mesh/input_error.h"
+#include "test_support.h"
 
 namespace fs = std::filesystem;
 using namespace ninety;
 
 namespace {
 
-// A fresh directory under the system temp dir, removed at scope exit.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::random_device rd;
-    path = fs::temp_directory_path() /
-           ("ninety_test_io_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
 
 void write_text(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -121,7 +107,7 @@ FlatMesh long_strip(int n) {
 }  // namespace
 
 TEST_CASE("io: round trip is bit exact for every format", "[io]") {
-  TempDir dir;
+  test::TempDir dir;
   const FlatMesh mesh = awkward_mesh();
   for (const char* name : {"m.obj", "m.off", "m.ply", "UPPER.OBJ"}) {
     SECTION(name) {
@@ -131,7 +117,7 @@ TEST_CASE("io: round trip is bit exact for every format", "[io]") {
 }
 
 TEST_CASE("io: a mesh of many blocks round-trips bit exact, in order, in every format", "[io]") {
-  TempDir dir;
+  test::TempDir dir;
   const FlatMesh mesh = long_strip(150000);  // 300,002 vertices, 300,000 faces
   for (const char* name : {"m.obj", "m.off", "m.ply"}) {
     SECTION(name) {
@@ -143,7 +129,7 @@ TEST_CASE("io: a mesh of many blocks round-trips bit exact, in order, in every f
 TEST_CASE("io: a bad record deep in a large binary PLY is found and reported", "[io]") {
   // The fast loop decodes blocks side by side; a record it cannot take in a
   // late block must hand the whole file to the general reader, which names it.
-  TempDir dir;
+  test::TempDir dir;
   const FlatMesh mesh = long_strip(100000);
   const std::string path = dir.file("m.ply");
   write_mesh(path, mesh);
@@ -387,14 +373,14 @@ TEST_CASE("io: reads the bundled femur", "[io]") {
 }
 
 TEST_CASE("io: error: file missing", "[io]") {
-  TempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("absent.obj");
   const std::string e = error_of([&] { read_mesh(path); });
   CHECK_THAT(e, Catch::Contains(path) && Catch::Contains("cannot open"));
 }
 
 TEST_CASE("io: error: file unreadable (a directory)", "[io]") {
-  TempDir dir;
+  test::TempDir dir;
   fs::create_directory(dir.file("folder.obj"));
   const std::string e = error_of([&] { read_mesh(dir.file("folder.obj")); });
   CHECK_THAT(e, Catch::Contains("folder.obj") && Catch::Contains("directory"));
@@ -656,7 +642,7 @@ TEST_CASE("io: face lines", "[io]") {
     CHECK(lines == std::vector<int32_t>{0});
   }
   SECTION("read_mesh from a file") {
-    TempDir dir;
+    test::TempDir dir;
     const std::string path = dir.file("l.obj");
     write_text(path, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     CHECK(read_mesh(path, &lines).num_faces() == 1);
@@ -693,7 +679,7 @@ TEST_CASE("io: a triangle with a repeated vertex is passed through as it is, by 
   FlatMesh m;
   m.add_vertex(0, 0, 0), m.add_vertex(1, 0, 0), m.add_vertex(0, 1, 0);
   m.add_face(0, 1, 2), m.add_face(1, 1, 2);
-  TempDir dir;
+  test::TempDir dir;
   write_mesh(dir.file("r.ply"), m);
   CHECK(read_mesh(dir.file("r.ply")).faces == m.faces);
 }
@@ -734,7 +720,7 @@ TEST_CASE("io: error: empty mesh", "[io]") {
 }
 
 TEST_CASE("io: write is atomic and leaves no temporary", "[io]") {
-  TempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("out.ply");
   write_text(path, "old contents");
   write_mesh(path, awkward_mesh());
@@ -746,7 +732,7 @@ TEST_CASE("io: write is atomic and leaves no temporary", "[io]") {
 }
 
 TEST_CASE("io: write into a missing directory throws and leaves nothing", "[io]") {
-  TempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("missing/sub/out.obj");
   CHECK_THAT(error_of([&] { write_mesh(path, awkward_mesh()); }),
              Catch::Contains(path) && Catch::Contains("cannot write"));
@@ -754,7 +740,7 @@ TEST_CASE("io: write into a missing directory throws and leaves nothing", "[io]"
 }
 
 TEST_CASE("io: output path must differ from the input", "[io]") {
-  TempDir dir;
+  test::TempDir dir;
   const std::string input = dir.file("in.obj");
   write_mesh(input, awkward_mesh());
   const std::string other_spelling = (dir.path / "." / "in.obj").string();

@@ -30,20 +30,6 @@ using namespace ninety;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::random_device rd;
-    path = fs::temp_directory_path() /
-           ("ninety_test_io_stl_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
 
 std::string read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -187,7 +173,7 @@ FlatMesh tetrahedron() {
 // ---------------------------------------------------------------- STL ----
 
 TEST_CASE("stl: a binary file written by write_mesh reads back welded, coordinates rounded to float", "[io][stl]") {
-  TempDir dir;
+  test::TempDir dir;
   const FlatMesh m = awkward_cube();
   const std::string path = dir.file("cube.stl");
   write_mesh(path, m);
@@ -204,7 +190,7 @@ TEST_CASE("stl: a binary file written by write_mesh reads back welded, coordinat
 }
 
 TEST_CASE("stl: the writer's header says ninety wrote it (not 'solid'), its normals are the faces' own", "[io][stl]") {
-  TempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("t.STL");  // the extension in any case
   write_mesh(path, tetrahedron());
   const std::string bytes = read_bytes(path);
@@ -350,7 +336,7 @@ TEST_CASE("stl: binary errors name the file and the facet", "[io][stl]") {
 }
 
 TEST_CASE("stl: read_mesh and write_mesh know the extension", "[io][stl]") {
-  TempDir dir;
+  test::TempDir dir;
   write_mesh(dir.file("a.stl"), tetrahedron());
   std::vector<int32_t> lines;
   CHECK(read_mesh(dir.file("a.stl"), &lines).num_faces() == 4);
@@ -370,7 +356,7 @@ TEST_CASE("stl: every data set mesh written as STL reads back with the OBJ's fac
     if (entry.path().extension() == ".obj") objs.push_back(entry.path());
   std::sort(objs.begin(), objs.end());
   REQUIRE(!objs.empty());
-  TempDir dir;
+  test::TempDir dir;
   for (const fs::path& obj : objs) {
     INFO(obj.filename().string());
     const FlatMesh mesh = read_mesh(obj.string());
@@ -479,7 +465,7 @@ FlatMesh remeshed(const FlatMesh& input) {
 }  // namespace
 
 TEST_CASE("stl: a mesh read from STL remeshes to the same triangles as from OBJ with the same coordinates", "[io][stl][end-to-end]") {
-  TempDir dir;
+  test::TempDir dir;
   for (const char* name : {"dr_femur.obj", "fd_femur.obj"}) {
     INFO(name);
     FlatMesh mesh = read_mesh(test::bundled(name));

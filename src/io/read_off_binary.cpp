@@ -39,26 +39,23 @@ class Words {
       fail("file ends early (the header declares " + std::to_string(declared_) + " " +
            (std::strcmp(element_, "vertex") == 0 ? "vertices" : "faces") + ")");
   }
-  int32_t int32() {
-    need(1);
-    const uint32_t bits = load_be32(p_);
-    p_ += 4;
-    int32_t value;
-    std::memcpy(&value, &bits, sizeof value);
-    return value;
-  }
-  float float32() {
-    need(1);
-    const uint32_t bits = load_be32(p_);
-    p_ += 4;
-    float value;
-    std::memcpy(&value, &bits, sizeof value);
-    return value;
-  }
+  int32_t int32() { return word<int32_t>(); }
+  float float32() { return word<float>(); }
   void skip(std::size_t words) {
     need(words);
     p_ += 4 * words;
   }
+  // The next big-endian 4-byte word as a T (int32_t or float).
+  template <class T>
+  T word() {
+    need(1);
+    const uint32_t bits = load_be32(p_);
+    p_ += 4;
+    T value;
+    std::memcpy(&value, &bits, sizeof value);
+    return value;
+  }
+
   std::size_t bytes_left() const { return static_cast<std::size_t>(end_ - p_); }
 
  private:

@@ -85,8 +85,10 @@ ContractCheck check_contract(const FlatMesh& raw_input, const FlatMesh& output, 
   const RepairedMesh repaired_input = repair_mesh(raw_input, "input");
   const RepairedMesh repaired_output = repair_mesh(output, "output");
   const FlatMesh& input = repaired_input.mesh;
-  const MeshStats raw_in = compute_stats(raw_input, bounds.max_angle), raw_out = compute_stats(output, bounds.max_angle);
+  // A mesh the repair left as it was is counted once.
   const MeshStats in = compute_stats(input, bounds.max_angle), out = compute_stats(repaired_output.mesh, bounds.max_angle);
+  const MeshStats raw_in = repaired_input.counts.any() ? compute_stats(raw_input, bounds.max_angle) : in;
+  const MeshStats raw_out = repaired_output.counts.any() ? compute_stats(output, bounds.max_angle) : out;
   c.repairs = repaired_input.counts;
   const double min_bound = bounds.min_angle >= 0              ? bounds.min_angle
                            : repaired_input.counts.any() ? repaired_input.min_angle

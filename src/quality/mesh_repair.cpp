@@ -405,43 +405,48 @@ FlatMesh weld_repaired(FlatMesh result, const std::vector<int32_t>& result_index
   return out;
 }
 
+namespace {
+
+// Every kind of repair: its name in the report, what the summary line says
+// of it (null: not said there), its count.
+struct RepairKind {
+  const char* name;
+  const char* said;
+  int64_t RepairCounts::*count;
+};
+constexpr RepairKind kRepairKinds[] = {
+    {"repeated_vertex_faces", "faces with a repeated vertex dropped", &RepairCounts::repeated_vertex_faces},
+    {"duplicate_faces", "duplicate faces dropped", &RepairCounts::duplicate_faces},
+    {"zero_area_faces", "zero-area faces", &RepairCounts::zero_area_faces},
+    {"needles_collapsed", "needle sides collapsed", &RepairCounts::needles_collapsed},
+    {"caps_flipped", "cap sides flipped", &RepairCounts::caps_flipped},
+    {"boundary_caps_dropped", "boundary caps dropped", &RepairCounts::boundary_caps_dropped},
+    {"zero_area_left", "zero-area faces left", &RepairCounts::zero_area_left},
+    {"reoriented_faces", "faces reoriented", &RepairCounts::reoriented_faces},
+    {"orientation_seams", "orientation seams", &RepairCounts::orientation_seams},
+    {"non_manifold_edges", "non-manifold edges kept as seams", &RepairCounts::non_manifold_edges},
+    {"split_vertices", "vertices split into their fans", &RepairCounts::split_vertices},
+    {"vertex_copies", nullptr, &RepairCounts::vertex_copies},
+    {"pinned_vertices", "vertices pinned", &RepairCounts::pinned_vertices},
+    {"unreferenced_vertices", "unreferenced vertices dropped", &RepairCounts::unreferenced_vertices},
+};
+
+}  // namespace
+
 std::string repair_summary(const RepairCounts& c) {
   std::string text;
-  auto add = [&](int64_t count, const char* what) {
-    if (count == 0) return;
-    text += (text.empty() ? "" : ", ") + std::to_string(count) + " " + what;
-  };
-  add(c.repeated_vertex_faces, "faces with a repeated vertex dropped");
-  add(c.duplicate_faces, "duplicate faces dropped");
-  add(c.zero_area_faces, "zero-area faces");
-  add(c.needles_collapsed, "needle sides collapsed");
-  add(c.caps_flipped, "cap sides flipped");
-  add(c.boundary_caps_dropped, "boundary caps dropped");
-  add(c.zero_area_left, "zero-area faces left");
-  add(c.reoriented_faces, "faces reoriented");
-  add(c.orientation_seams, "orientation seams");
-  add(c.non_manifold_edges, "non-manifold edges kept as seams");
-  add(c.split_vertices, "vertices split into their fans");
-  add(c.pinned_vertices, "vertices pinned");
-  add(c.unreferenced_vertices, "unreferenced vertices dropped");
+  for (const RepairKind& kind : kRepairKinds) {
+    const int64_t count = c.*kind.count;
+    if (count == 0 || kind.said == nullptr) continue;
+    text += (text.empty() ? "" : ", ") + std::to_string(count) + " " + kind.said;
+  }
   return text;
 }
 
 std::vector<std::pair<std::string, int64_t>> repair_counts_by_name(const RepairCounts& c) {
-  return {{"repeated_vertex_faces", c.repeated_vertex_faces},
-          {"duplicate_faces", c.duplicate_faces},
-          {"zero_area_faces", c.zero_area_faces},
-          {"needles_collapsed", c.needles_collapsed},
-          {"caps_flipped", c.caps_flipped},
-          {"boundary_caps_dropped", c.boundary_caps_dropped},
-          {"zero_area_left", c.zero_area_left},
-          {"reoriented_faces", c.reoriented_faces},
-          {"orientation_seams", c.orientation_seams},
-          {"non_manifold_edges", c.non_manifold_edges},
-          {"split_vertices", c.split_vertices},
-          {"vertex_copies", c.vertex_copies},
-          {"pinned_vertices", c.pinned_vertices},
-          {"unreferenced_vertices", c.unreferenced_vertices}};
+  std::vector<std::pair<std::string, int64_t>> out;
+  for (const RepairKind& kind : kRepairKinds) out.emplace_back(kind.name, c.*kind.count);
+  return out;
 }
 
 nlohmann::json repairs_to_json(const RepairCounts& c) {

@@ -113,22 +113,6 @@ double squared_norm_of_cross(double ax, double ay, double az, double bx, double 
   return cx * cx + cy * cy + cz * cz;
 }
 
-bool is_zero_area_face(const FlatMesh& mesh, std::size_t f, double area_floor) {
-  const std::size_t a = static_cast<std::size_t>(mesh.faces[3 * f]);
-  const std::size_t b = static_cast<std::size_t>(mesh.faces[3 * f + 1]);
-  const std::size_t c = static_cast<std::size_t>(mesh.faces[3 * f + 2]);
-  const double abx = mesh.x[b] - mesh.x[a], aby = mesh.y[b] - mesh.y[a],
-         abz = mesh.z[b] - mesh.z[a];
-  const double bcx = mesh.x[c] - mesh.x[b], bcy = mesh.y[c] - mesh.y[b],
-         bcz = mesh.z[c] - mesh.z[b];
-  const double cax = mesh.x[a] - mesh.x[c], cay = mesh.y[a] - mesh.y[c],
-         caz = mesh.z[a] - mesh.z[c];
-  const double at_a = squared_norm_of_cross(abx, aby, abz, cax, cay, caz);
-  const double at_b = squared_norm_of_cross(bcx, bcy, bcz, abx, aby, abz);
-  const double at_c = squared_norm_of_cross(cax, cay, caz, bcx, bcy, bcz);
-  const double area = 0.5 * std::sqrt(at_a);
-  return area <= area_floor || at_a == 0 || at_b == 0 || at_c == 0;
-}
 
 bool has_repeated_vertex(const FlatMesh& mesh, std::size_t f) {
   const int32_t* c = &mesh.faces[3 * f];
@@ -139,7 +123,7 @@ bool any_zero_area_face(const FlatMesh& mesh, double area_floor) {
   std::atomic<bool> has_zero_area{false};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.num_faces(), 8192), [&](const tbb::blocked_range<std::size_t>& range) {
     bool found = false;
-    for (std::size_t f = range.begin(); f < range.end() && !found; ++f) found = is_zero_area_face(mesh, f, area_floor);
+    for (std::size_t f = range.begin(); f < range.end() && !found; ++f) found = face_has_zero_area(mesh, f, area_floor);
     if (found) has_zero_area = true;
   });
   return has_zero_area;
@@ -241,7 +225,20 @@ bool mesh_has_defects(const FlatMesh& mesh) {
 double zero_area_floor(const FlatMesh& mesh) { return kZeroAreaRelative * squared_bbox_diagonal(mesh); }
 
 bool face_has_zero_area(const FlatMesh& mesh, std::size_t f, double area_floor) {
-  return is_zero_area_face(mesh, f, area_floor);
+  const std::size_t a = static_cast<std::size_t>(mesh.faces[3 * f]);
+  const std::size_t b = static_cast<std::size_t>(mesh.faces[3 * f + 1]);
+  const std::size_t c = static_cast<std::size_t>(mesh.faces[3 * f + 2]);
+  const double abx = mesh.x[b] - mesh.x[a], aby = mesh.y[b] - mesh.y[a],
+         abz = mesh.z[b] - mesh.z[a];
+  const double bcx = mesh.x[c] - mesh.x[b], bcy = mesh.y[c] - mesh.y[b],
+         bcz = mesh.z[c] - mesh.z[b];
+  const double cax = mesh.x[a] - mesh.x[c], cay = mesh.y[a] - mesh.y[c],
+         caz = mesh.z[a] - mesh.z[c];
+  const double at_a = squared_norm_of_cross(abx, aby, abz, cax, cay, caz);
+  const double at_b = squared_norm_of_cross(bcx, bcy, bcz, abx, aby, abz);
+  const double at_c = squared_norm_of_cross(cax, cay, caz, bcx, bcy, bcz);
+  const double area = 0.5 * std::sqrt(at_a);
+  return area <= area_floor || at_a == 0 || at_b == 0 || at_c == 0;
 }
 
 void validate_mesh(const FlatMesh& mesh, const std::string& source,
@@ -258,7 +255,7 @@ void validate_mesh(const FlatMesh& mesh, const std::string& source,
   // (two edges parallel in floating point) also counts, as it would break
   // every angle-based pass downstream; it shows as a zero cross product.
   const double area_floor = zero_area_floor(mesh);
-  auto zero_area_face = [&](std::size_t f) { return is_zero_area_face(mesh, f, area_floor); };
+  auto zero_area_face = [&](std::size_t f) { return face_has_zero_area(mesh, f, area_floor); };
 
   // As for the stars below: confirmed in parallel, and only a mesh with
   // such a face is gone through again in order, to name the first ones.
