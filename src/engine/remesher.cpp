@@ -355,295 +355,105 @@ PassResult Remesher::run_pass(Operator op, PatchChooser* chooser) {
   return result;
 }
 
-PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
-  PassResult result;
-  result.op = op;
-  // The first pass opens with the centroid smoothing; its before count is
-  // the one before the smoothing, so the pass shows what both did.
-  const int64_t obtuse_at_start = static_cast<int64_t>(bad_faces_.size());
-  if (!smoothed_) smooth_bad_neighbourhoods();
-  const double cos_bad = cos_degrees(bounds_.max_angle);
-  // Worst first; ties by slot, so the order is the same on every run. The
-  // bad set is kept between passes (see refresh_bad_faces), so a pass costs
-  // what its candidates cost, not a scan of the whole mesh.
-  std::vector<std::pair<double, int32_t>> bad;
-  bad.reserve(bad_faces_.size());
-  std::vector<double> cosines;
-  smallest_cosines(mesh_, bad_faces_.data(), bad_faces_.size(), cosines);
-  for (std::size_t i = 0; i < bad_faces_.size(); ++i)
-    if (cosines[i] < cos_bad) bad.emplace_back(cosines[i], bad_faces_[i]);
-  std::sort(bad.begin(), bad.end());
-  result.obtuse_before = obtuse_at_start;
+namespace {
+// The operators the vertex budget limits.
+bool removes(Operator o) { return o == Operator::Ejection || o == Operator::AttractorEjection; }
+bool adds(Operator o) { return o == Operator::Injection || o == Operator::RepellerInjection; }
 
-  // The effort each candidate gets: the round's, or more for a triangle
-  // that has failed a whole round of operators on its own (FailureHistory).
-  std::vector<EffortPlan> plans;
-  for (int e = 0; e <= top_effort(options_); ++e) plans.push_back(plan_for(e));
-  const uint64_t pass_key = static_cast<uint64_t>(state_.operator_pass);
-  // Keep the vertex count near the input's: a remesher that halves or
-  // doubles the mesh has changed the user's resolution. The vertices the
-  // clean-up merged with a near-duplicate are no part of it (on marching-
-  // cubes meshes they were 3-4% of all, nearly the whole budget).
-  auto removes = [](Operator o) { return o == Operator::Ejection || o == Operator::AttractorEjection; };
-  auto adds = [](Operator o) { return o == Operator::Injection || o == Operator::RepellerInjection; };
-  const double v_in = static_cast<double>(report_.in.vertices - report_.sliver_collapses);
-  auto budget = [&](Operator o) -> int64_t {
-    const double v = mesh_.live_vertices();
-    if (removes(o)) return static_cast<int64_t>(std::floor(v - (1.0 - options_.vertex_budget) * v_in));
-    if (adds(o)) return static_cast<int64_t>(std::floor((1.0 + options_.vertex_budget) * v_in - v));
-    return std::numeric_limits<int64_t>::max();
-  };
+// The radius of a candidate's patch: its operator's and its plan's (see
+// patch_rings). A flip-then-relocate writes triangles out to ring 2 and
+// reads ring 3.
+int patch_radius(Operator o, const EffortPlan& plan) {
+  return std::max(patch_rings(o, plan.wide_for(o), plan.shake ? plan.shake_rings : 0), plan.flip ? 3 : 0);
+}
 
-  // Color classes of disjoint patches, run class by class, each class in
-  // parallel. Candidates are colored in chunks (bounded memory); a candidate
-  // whose patch an earlier class's topology edit touched waits for the next
-  // coloring, as does one left without a color.
-  // A flip-then-relocate writes triangles out to ring 2 and reads ring 3.
-  auto rings_of = [&](Operator o, const EffortPlan& plan) {
-    return std::max(patch_rings(o, plan.wide_for(o), plan.shake ? plan.shake_rings : 0),
-                    plan.flip ? 3 : 0);
-  };
-  constexpr std::size_t kChunk = 1 << 18;
-  std::vector<int32_t> pending;
-  pending.reserve(bad.size());
-  for (const auto& entry : bad) pending.push_back(entry.second);
-  std::vector<int32_t> chunk, later, members;
-  std::vector<Operator> ops;      // per candidate of the chunk
-  std::vector<uint16_t> efforts;  // per candidate of the chunk
-  std::vector<int32_t> by_rings;  // chunk indices, by patch radius
-  std::vector<uint8_t> radius;    // per candidate of the chunk
-  std::vector<int32_t> group, group_index;  // one radius group: faces, chunk indices
-  std::vector<int32_t> member_faces, visit;  // one class: faces, attempt order
-  std::vector<int32_t> class_start, class_members;  // one coloring: group indices by color
+// The faces whose smallest cosine is below `below`, worst first; ties by
+// slot, so the order is the same on every run.
+std::vector<int32_t> worst_first(const CornerMesh& mesh, const std::vector<int32_t>& faces, double below,
+                                 std::vector<double>& cosines) {
+  std::vector<std::pair<double, int32_t>> order;
+  order.reserve(faces.size());
+  smallest_cosines(mesh, faces.data(), faces.size(), cosines);
+  for (std::size_t i = 0; i < faces.size(); ++i)
+    if (cosines[i] < below) order.emplace_back(cosines[i], faces[i]);
+  std::sort(order.begin(), order.end());
+  std::vector<int32_t> sorted;
+  sorted.reserve(order.size());
+  for (const auto& entry : order) sorted.push_back(entry.second);
+  return sorted;
+}
+
+// Candidates are colored in chunks of at most this many: bounded memory.
+constexpr std::size_t kChunk = 1 << 18;
+}  // namespace
+
+// One pass: its candidates, the chunk, radius group and color class it is
+// at, and the scratch of its steps, kept across chunks so a pass allocates
+// little.
+struct Remesher::Pass {
+  // One class member's attempt: made in parallel, settled in order.
   struct Outcome {
     uint8_t ok = 0, edited = 0, changed = 0, escaped = 0;
     int64_t darts = 0;
     std::vector<int32_t> spare_faces, spare_vertices;
     int32_t face_change = 0, vertex_change = 0;
   };
-  std::vector<Outcome> outcomes;
-  if (dirty_.size() < static_cast<std::size_t>(mesh_.vertex_slots())) dirty_.resize(mesh_.vertex_slots(), 0);
+  Operator op = Operator::Relocation;
+  PatchChooser* chooser = nullptr;
+  PassResult result;
+  double cos_bad = 0;
+  std::vector<EffortPlan> plans;  // by effort
+  uint64_t pass_key = 0;
+  double v_in = 0;  // the vertex count the budget keeps the mesh near (budget_left)
+  int sweep = 0;
   bool budget_spent = false;
+  std::vector<int32_t> pending;  // the sweep's candidates not yet run, in priority order
+  std::size_t next = 0;          // pending[next, end) are in no chunk yet
+  std::vector<double> cosines;
+  std::vector<int32_t> chunk, later;  // later: the next pending
+  std::vector<Operator> ops;      // per candidate of the chunk
+  std::vector<uint16_t> efforts;  // per candidate of the chunk
+  std::vector<uint8_t> radius;    // per candidate of the chunk
+  std::vector<int32_t> by_rings;  // chunk indices, by patch radius
+  int rings = 0;                  // the radius group's patch radius
+  std::vector<int32_t> group, group_index;  // one radius group: faces, chunk indices
+  std::vector<uint8_t> deferred;            // per group candidate
+  std::vector<int32_t> class_start, class_members;  // one coloring: group indices by color
+  std::vector<int32_t> members, member_faces, visit;  // one class: group indices, faces, attempt order
+  std::vector<int32_t> face_slots, vertex_slots;      // one class: the slots of its patches
+  std::vector<Outcome> outcomes;                      // one class: per member
+};
+
+PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
+  // The first pass opens with the centroid smoothing; its before count is
+  // the one before the smoothing, so the pass shows what both did.
+  const int64_t obtuse_at_start = static_cast<int64_t>(bad_faces_.size());
+  if (!smoothed_) smooth_bad_neighbourhoods();
+  Pass pass = start_pass(op, chooser);
+  PassResult& result = pass.result;
+  result.obtuse_before = obtuse_at_start;
   // A pass sweeps its candidates, then sweeps again over the bad triangles
-  // its own edits touched (their neighbourhoods changed, so the operator may
-  // now succeed there), while a sweep still fixes a good share of what it
-  // tries: a cheap operator finishes what it can before the next one runs.
-  for (int sweep = 0;; ++sweep) {
-    const uint64_t sweep_key = pass_key + (static_cast<uint64_t>(sweep) << 32);
+  // its own edits touched (start_next_sweep). A sweep takes its candidates
+  // a chunk at a time, a chunk's in groups of equal patch radius, a group's
+  // in color classes of disjoint patches, class by class, each class in
+  // parallel. A candidate whose patch an earlier class's topology edit
+  // touched waits for the next coloring, as does one left without a color.
+  for (;; ++pass.sweep) {
     const OperatorCounters at_start = result.counters;
-    while (!pending.empty() && !budget_spent) {
-      if (out_of_time() || (should_stop && should_stop())) {
-        stopped_ = true;
-        break;
+    while (!pass.pending.empty() && !pass.budget_spent && !stop_requested()) {
+      if (!take_chunk(pass)) break;
+      for (std::size_t first = 0; first < pass.by_rings.size() && !stopped_ && !pass.budget_spent;) {
+        first = take_radius_group(pass, first);
+        if (!pass.group.empty()) run_radius_group(pass);
       }
-      // The next chunk, in priority order, of candidates that are still bad.
-      chunk.clear();
-      later.clear();
-      std::size_t next = 0;
-      while (next < pending.size() && chunk.size() < kChunk) {
-        // A window at a time, so a long list is not judged far ahead.
-        const std::size_t window = std::min(pending.size() - next, kChunk - chunk.size());
-        smallest_cosines(mesh_, pending.data() + next, window, cosines);
-        for (std::size_t i = 0; i < window; ++i)
-          if (cosines[i] < cos_bad) chunk.push_back(pending[next + i]);
-        next += window;
-      }
-      if (chunk.empty()) break;
-      ops.assign(chunk.size(), op);
-      if (chooser) chooser->choose(mesh_, chunk, ops);
-      efforts.resize(chunk.size());
-      for (std::size_t i = 0; i < chunk.size(); ++i) efforts[i] = static_cast<uint16_t>(effort_for(chunk[i]));
-      // Candidates are colored in groups of equal patch radius, narrowest
-      // first: one coloring must use the widest radius of its candidates
-      // (mixed radii would not keep patches of different reach apart), so
-      // one escalated triangle would otherwise widen every patch of the
-      // chunk, with more colors and more deferrals. Each group is colored
-      // after the previous one has run, on the mesh as it is then.
-      radius.resize(chunk.size());
-      by_rings.resize(chunk.size());
-      for (std::size_t i = 0; i < chunk.size(); ++i) {
-        radius[i] = static_cast<uint8_t>(rings_of(ops[i], plans[efforts[i]]));
-        by_rings[i] = static_cast<int32_t>(i);
-      }
-      std::stable_sort(by_rings.begin(), by_rings.end(), [&](int32_t a, int32_t b) { return radius[a] < radius[b]; });
-      for (std::size_t g0 = 0, g1 = 0; g0 < by_rings.size() && !stopped_ && !budget_spent; g0 = g1) {
-        const int rings = radius[by_rings[g0]];
-        group.clear();
-        group_index.clear();
-        for (g1 = g0; g1 < by_rings.size() && radius[by_rings[g1]] == rings; ++g1) {
-          const int32_t i = by_rings[g1];
-          // An earlier group may have fixed or removed it.
-          if (g0 > 0 && (!mesh_.face_alive(chunk[i]) || smallest_cosine(mesh_, chunk[i]) >= cos_bad)) continue;
-          group.push_back(chunk[i]);
-          group_index.push_back(i);
-        }
-        if (group.empty()) continue;
-        coloring_.build(mesh_, group, rings);
-        // Each class's candidates in group order (a counting sort by color):
-        // a class goes through its own, not through the whole group.
-        class_start.assign(static_cast<std::size_t>(coloring_.colors()) + 1, 0);
-        for (std::size_t i = 0; i < group.size(); ++i)
-          if (coloring_.color(i) >= 0) ++class_start[static_cast<std::size_t>(coloring_.color(i)) + 1];
-        for (std::size_t c = 0; c + 1 < class_start.size(); ++c) class_start[c + 1] += class_start[c];
-        class_members.resize(class_start.back());
-        {
-          std::vector<int32_t> fill(class_start.begin(), class_start.end() - 1);
-          for (std::size_t i = 0; i < group.size(); ++i)
-            if (coloring_.color(i) >= 0) class_members[static_cast<std::size_t>(fill[static_cast<std::size_t>(coloring_.color(i))]++)] = static_cast<int32_t>(i);
-        }
-        std::vector<uint8_t> deferred(group.size(), 0);
-        if (++dirty_generation_ == 0) {
-          std::fill(dirty_.begin(), dirty_.end(), 0);
-          dirty_generation_ = 1;
-        }
-        for (int32_t color = 0; color < coloring_.colors() && !budget_spent; ++color) {
-          if (out_of_time() || (should_stop && should_stop())) {
-            stopped_ = true;
-            break;
-          }
-          // members: indices into the group.
-          members.clear();
-          for (int32_t k = class_start[static_cast<std::size_t>(color)]; k < class_start[static_cast<std::size_t>(color) + 1]; ++k) {
-            const auto i = static_cast<std::size_t>(class_members[static_cast<std::size_t>(k)]);
-            bool touched = false;
-            for (const int32_t* v = coloring_.patch_begin(i); v != coloring_.patch_end(i); ++v)
-              touched = touched || (static_cast<std::size_t>(*v) < dirty_.size() && dirty_[*v] == dirty_generation_);
-            if (touched)
-              deferred[i] = 1;
-            else
-              members.push_back(static_cast<int32_t>(i));
-          }
-          if (chooser) {
-            // Mixed operators: a spent budget blocks only the operators it
-            // limits; the pass goes on with the others.
-            int64_t remove_left = budget(Operator::Ejection), add_left = budget(Operator::Injection);
-            std::size_t kept = 0;
-            for (int32_t i : members) {
-              const Operator o = ops[static_cast<std::size_t>(group_index[i])];
-              int64_t* left = removes(o) ? &remove_left : adds(o) ? &add_left : nullptr;
-              if (left && *left <= 0) continue;
-              if (left) --*left;
-              members[kept++] = i;
-            }
-            members.resize(kept);
-          } else {
-            const int64_t allowed = budget(op);
-            if (allowed <= 0) {
-              budget_spent = true;
-              break;
-            }
-            if (static_cast<int64_t>(members.size()) > allowed) {
-              members.resize(static_cast<std::size_t>(allowed));
-              budget_spent = true;
-            }
-          }
-          // Each patch gets its own slots: at most two more triangles and one
-          // more vertex than it frees.
-          const int32_t n = static_cast<int32_t>(members.size());
-          const std::vector<int32_t> face_slots = mesh_.take_dead_faces(2 * n);
-          const std::vector<int32_t> vertex_slots = mesh_.take_dead_vertices(n);
-          if (boundary_.segment_of_vertex.size() < static_cast<std::size_t>(mesh_.vertex_slots()))
-            boundary_.segment_of_vertex.resize(static_cast<std::size_t>(mesh_.vertex_slots()), -1);
-          outcomes.assign(members.size(), Outcome{});
-          // Attempted in space order, settled in patch order (see spatial_order.h).
-          member_faces.resize(members.size());
-          for (std::size_t j = 0; j < members.size(); ++j) member_faces[j] = group[members[j]];
-          spatial_order(mesh_, member_faces, visit);
-          tbb::parallel_for(tbb::blocked_range<int32_t>(0, n, 1), [&](const tbb::blocked_range<int32_t>& range) {
-            for (int32_t k = range.begin(); k < range.end(); ++k) {
-              const int32_t j = visit[k];
-              const int32_t t = group[members[j]];
-              const std::size_t in_chunk = static_cast<std::size_t>(group_index[members[j]]);
-              const Operator op_t = ops[in_chunk];
-              const EffortPlan& plan = plans[efforts[in_chunk]];
-              Outcome& o = outcomes[j];
-              if (!mesh_.face_alive(t) || smallest_cosine(mesh_, t) >= cos_bad) continue;
-              // A time limit is honoured inside a class too (a huge mesh's class
-              // can take long); the patches skipped are simply not attempted.
-              if (out_of_time()) continue;
-              SlotAllocator slots(mesh_, {face_slots[2 * j], face_slots[2 * j + 1]}, {vertex_slots[j]});
-              OperatorContext ctx{mesh_, *surface_, boundary_, plan.bounds, plan.sampler, AcceptMode::Strict,
-                                  plan.wide_for(op_t), 0, &slots};
-              RandomStream rng(options_.seed, sweep_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op_t));
-              bool shaken = false, escaped = false;
-              const bool escapes = sweep == 0 || options_.escapes_every_sweep;
-              const bool ok = attempt_with_escapes(ctx, op_t, plan, t, cos_bad, options_.assisted_tries, escapes, rng,
-                                                   shaken, escaped);
-              o.ok = ok;
-              o.escaped = escaped;
-              o.edited = slots.edited();
-              // A failed move leaves the mesh bit-identical; shaking may move
-              // vertices and still leave the triangle bad.
-              o.changed = ok || o.edited || shaken;
-              o.darts = ctx.darts + 1;  // +1 marks an attempt
-              o.spare_faces = slots.spare_faces();
-              o.spare_vertices = slots.spare_vertices();
-              o.face_change = slots.face_change();
-              o.vertex_change = slots.vertex_change();
-            }
-          });
-          // Settle in patch order, so the free lists are the same with any thread count.
-          if (dirty_.size() < static_cast<std::size_t>(mesh_.vertex_slots())) dirty_.resize(mesh_.vertex_slots(), 0);
-          for (int32_t j = 0; j < n; ++j) {
-            Outcome& o = outcomes[j];
-            if (o.darts == 0) {  // no longer bad when its class came
-              mesh_.return_dead_face(face_slots[2 * j]);
-              mesh_.return_dead_face(face_slots[2 * j + 1]);
-              mesh_.return_dead_vertex(vertex_slots[j]);
-              continue;
-            }
-            const std::size_t g = static_cast<std::size_t>(members[j]);  // in the group
-            const std::size_t i = static_cast<std::size_t>(group_index[g]);  // in the chunk
-            auto& by_op = result.by_operator[static_cast<int>(ops[i])];
-            ++by_op.attempts;
-            by_op.successes += o.ok;
-            ++result.counters.attempts;
-            result.counters.successes += o.ok;
-            (sweep == 0 ? result.escape_runs_first_sweep : result.escape_runs_later_sweeps) += o.escaped;
-            report_.darts += o.darts - 1;
-            if (chooser) chooser->attempted(mesh_, i, ops[i], o.ok != 0, o.darts - 1);
-            if (o.ok)
-              history_.forget(chunk[i]);
-            else
-              history_.failed(mesh_, chunk[i]);
-            mesh_.add_live(o.face_change, o.vertex_change);
-            for (int32_t f : o.spare_faces) mesh_.return_dead_face(f);
-            for (int32_t v : o.spare_vertices) mesh_.return_dead_vertex(v);
-            if (o.edited)
-              for (const int32_t* v = coloring_.patch_begin(g); v != coloring_.patch_end(g); ++v)
-                dirty_[*v] = dirty_generation_;
-            // The patch holds every vertex the operator may have written.
-            if (o.changed) mark_touched(coloring_.patch_begin(g), coloring_.patch_end(g));
-          }
-        }
-        // Deferred and uncolored candidates go first next time, in their order.
-        for (std::size_t i = 0; i < group.size(); ++i)
-          if (deferred[i] || coloring_.color(i) < 0) later.push_back(group[i]);
-      }
-      later.insert(later.end(), pending.begin() + static_cast<std::ptrdiff_t>(next), pending.end());
-      pending.swap(later);
+      pass.later.insert(pass.later.end(), pass.pending.begin() + static_cast<std::ptrdiff_t>(pass.next),
+                        pass.pending.end());
+      pass.pending.swap(pass.later);
       if (on_progress)
-        on_progress({state_.operator_pass + 1, op, sweep, result.counters.attempts, result.counters.successes,
-                     static_cast<int64_t>(pending.size())});
+        on_progress({state_.operator_pass + 1, op, pass.sweep, result.counters.attempts, result.counters.successes,
+                     static_cast<int64_t>(pass.pending.size())});
     }
-    const int64_t tried = result.counters.attempts - at_start.attempts;
-    const int64_t fixed = result.counters.successes - at_start.successes;
-    // Only a relocation pass sweeps again: relocation is cheap per attempt,
-    // while a failed attractor or repeller attempt costs a dozen relocations.
-    const bool again = op == Operator::Relocation && !stopped_ && !budget_spent &&
-                       sweep + 1 < options_.sweeps_per_pass && fixed > 0 &&
-                       static_cast<double>(fixed) >= options_.sweep_success_share * static_cast<double>(tried);
-    std::vector<int32_t> retry;
-    refresh_bad_faces(again ? &retry : nullptr);
-    if (retry.empty()) break;
-    // Worst first again, ties by slot.
-    std::vector<std::pair<double, int32_t>> order;
-    order.reserve(retry.size());
-    smallest_cosines(mesh_, retry.data(), retry.size(), cosines);
-    for (std::size_t i = 0; i < retry.size(); ++i) order.emplace_back(cosines[i], retry[i]);
-    std::sort(order.begin(), order.end());
-    pending.clear();
-    for (const auto& entry : order) pending.push_back(entry.second);
+    if (!start_next_sweep(pass, at_start)) break;
   }
   result.obtuse_after = static_cast<int64_t>(bad_faces_.size());
   history_.prune(mesh_);
@@ -652,6 +462,279 @@ PassResult Remesher::run_pass_here(Operator op, PatchChooser* chooser) {
     state_.counters[k].successes += result.by_operator[k].successes;
   }
   return result;
+}
+
+Remesher::Pass Remesher::start_pass(Operator op, PatchChooser* chooser) {
+  Pass pass;
+  pass.op = op;
+  pass.chooser = chooser;
+  pass.result.op = op;
+  pass.cos_bad = cos_degrees(bounds_.max_angle);
+  // The bad set is kept between passes (see refresh_bad_faces), so a pass
+  // costs what its candidates cost, not a scan of the whole mesh.
+  pass.pending = worst_first(mesh_, bad_faces_, pass.cos_bad, pass.cosines);
+  // The effort each candidate gets: the round's, or more for a triangle
+  // that has failed a whole round of operators on its own (FailureHistory).
+  for (int e = 0; e <= top_effort(options_); ++e) pass.plans.push_back(plan_for(e));
+  pass.pass_key = static_cast<uint64_t>(state_.operator_pass);
+  // Keep the vertex count near the input's: a remesher that halves or
+  // doubles the mesh has changed the user's resolution. The vertices the
+  // clean-up merged with a near-duplicate are no part of it (on marching-
+  // cubes meshes they were 3-4% of all, nearly the whole budget).
+  pass.v_in = static_cast<double>(report_.in.vertices - report_.sliver_collapses);
+  if (dirty_.size() < static_cast<std::size_t>(mesh_.vertex_slots())) dirty_.resize(mesh_.vertex_slots(), 0);
+  return pass;
+}
+
+bool Remesher::stop_requested() {
+  if (!out_of_time() && !(should_stop && should_stop())) return false;
+  stopped_ = true;
+  return true;
+}
+
+bool Remesher::take_chunk(Pass& pass) {
+  pass.chunk.clear();
+  pass.later.clear();
+  pass.next = 0;
+  while (pass.next < pass.pending.size() && pass.chunk.size() < kChunk) {
+    // A window at a time, so a long list is not judged far ahead.
+    const std::size_t window = std::min(pass.pending.size() - pass.next, kChunk - pass.chunk.size());
+    smallest_cosines(mesh_, pass.pending.data() + pass.next, window, pass.cosines);
+    for (std::size_t i = 0; i < window; ++i)
+      if (pass.cosines[i] < pass.cos_bad) pass.chunk.push_back(pass.pending[pass.next + i]);
+    pass.next += window;
+  }
+  if (pass.chunk.empty()) return false;
+  pass.ops.assign(pass.chunk.size(), pass.op);
+  if (pass.chooser) pass.chooser->choose(mesh_, pass.chunk, pass.ops);
+  pass.efforts.resize(pass.chunk.size());
+  for (std::size_t i = 0; i < pass.chunk.size(); ++i)
+    pass.efforts[i] = static_cast<uint16_t>(effort_for(pass.chunk[i]));
+  // Candidates are colored in groups of equal patch radius, narrowest
+  // first: one coloring must use the widest radius of its candidates
+  // (mixed radii would not keep patches of different reach apart), so
+  // one escalated triangle would otherwise widen every patch of the
+  // chunk, with more colors and more deferrals. Each group is colored
+  // after the previous one has run, on the mesh as it is then.
+  pass.radius.resize(pass.chunk.size());
+  pass.by_rings.resize(pass.chunk.size());
+  for (std::size_t i = 0; i < pass.chunk.size(); ++i) {
+    pass.radius[i] = static_cast<uint8_t>(patch_radius(pass.ops[i], pass.plans[pass.efforts[i]]));
+    pass.by_rings[i] = static_cast<int32_t>(i);
+  }
+  std::stable_sort(pass.by_rings.begin(), pass.by_rings.end(),
+                   [&](int32_t a, int32_t b) { return pass.radius[a] < pass.radius[b]; });
+  return true;
+}
+
+std::size_t Remesher::take_radius_group(Pass& pass, std::size_t first) {
+  pass.rings = pass.radius[pass.by_rings[first]];
+  pass.group.clear();
+  pass.group_index.clear();
+  std::size_t end = first;
+  for (; end < pass.by_rings.size() && pass.radius[pass.by_rings[end]] == pass.rings; ++end) {
+    const int32_t i = pass.by_rings[end];
+    const int32_t t = pass.chunk[i];
+    // An earlier group may have fixed or removed it.
+    if (first > 0 && (!mesh_.face_alive(t) || smallest_cosine(mesh_, t) >= pass.cos_bad)) continue;
+    pass.group.push_back(t);
+    pass.group_index.push_back(i);
+  }
+  return end;
+}
+
+void Remesher::run_radius_group(Pass& pass) {
+  color_group(pass);
+  for (int32_t color = 0; color < coloring_.colors() && !pass.budget_spent && !stop_requested(); ++color) {
+    take_class(pass, color);
+    if (!keep_within_budget(pass)) break;
+    attempt_class(pass);
+    settle_class(pass);
+  }
+  // Deferred and uncolored candidates go first next time, in their order.
+  for (std::size_t i = 0; i < pass.group.size(); ++i)
+    if (pass.deferred[i] || coloring_.color(i) < 0) pass.later.push_back(pass.group[i]);
+}
+
+void Remesher::color_group(Pass& pass) {
+  coloring_.build(mesh_, pass.group, pass.rings);
+  // Each class's candidates in group order (a counting sort by color):
+  // a class goes through its own, not through the whole group.
+  std::vector<int32_t>& class_start = pass.class_start;
+  class_start.assign(static_cast<std::size_t>(coloring_.colors()) + 1, 0);
+  for (std::size_t i = 0; i < pass.group.size(); ++i)
+    if (coloring_.color(i) >= 0) ++class_start[static_cast<std::size_t>(coloring_.color(i)) + 1];
+  for (std::size_t c = 0; c + 1 < class_start.size(); ++c) class_start[c + 1] += class_start[c];
+  pass.class_members.resize(class_start.back());
+  {
+    std::vector<int32_t> fill(class_start.begin(), class_start.end() - 1);
+    for (std::size_t i = 0; i < pass.group.size(); ++i)
+      if (coloring_.color(i) >= 0)
+        pass.class_members[static_cast<std::size_t>(fill[static_cast<std::size_t>(coloring_.color(i))]++)] =
+            static_cast<int32_t>(i);
+  }
+  pass.deferred.assign(pass.group.size(), 0);
+  if (++dirty_generation_ == 0) {
+    std::fill(dirty_.begin(), dirty_.end(), 0);
+    dirty_generation_ = 1;
+  }
+}
+
+void Remesher::take_class(Pass& pass, int32_t color) {
+  pass.members.clear();
+  const auto c = static_cast<std::size_t>(color);
+  for (int32_t k = pass.class_start[c]; k < pass.class_start[c + 1]; ++k) {
+    const auto i = static_cast<std::size_t>(pass.class_members[static_cast<std::size_t>(k)]);
+    bool touched = false;
+    for (const int32_t* v = coloring_.patch_begin(i); v != coloring_.patch_end(i); ++v)
+      touched = touched || (static_cast<std::size_t>(*v) < dirty_.size() && dirty_[*v] == dirty_generation_);
+    if (touched)
+      pass.deferred[i] = 1;
+    else
+      pass.members.push_back(static_cast<int32_t>(i));
+  }
+}
+
+bool Remesher::keep_within_budget(Pass& pass) {
+  std::vector<int32_t>& members = pass.members;
+  if (pass.chooser) {
+    // Mixed operators: a spent budget blocks only the operators it
+    // limits; the pass goes on with the others.
+    int64_t remove_left = budget_left(pass, Operator::Ejection), add_left = budget_left(pass, Operator::Injection);
+    std::size_t kept = 0;
+    for (int32_t i : members) {
+      const Operator o = pass.ops[static_cast<std::size_t>(pass.group_index[i])];
+      int64_t* left = removes(o) ? &remove_left : adds(o) ? &add_left : nullptr;
+      if (left && *left <= 0) continue;
+      if (left) --*left;
+      members[kept++] = i;
+    }
+    members.resize(kept);
+    return true;
+  }
+  const int64_t allowed = budget_left(pass, pass.op);
+  if (allowed <= 0) {
+    pass.budget_spent = true;
+    return false;
+  }
+  if (static_cast<int64_t>(members.size()) > allowed) {
+    members.resize(static_cast<std::size_t>(allowed));
+    pass.budget_spent = true;
+  }
+  return true;
+}
+
+int64_t Remesher::budget_left(const Pass& pass, Operator o) const {
+  const double v = mesh_.live_vertices();
+  if (removes(o)) return static_cast<int64_t>(std::floor(v - (1.0 - options_.vertex_budget) * pass.v_in));
+  if (adds(o)) return static_cast<int64_t>(std::floor((1.0 + options_.vertex_budget) * pass.v_in - v));
+  return std::numeric_limits<int64_t>::max();
+}
+
+void Remesher::attempt_class(Pass& pass) {
+  // Each patch gets its own slots: at most two more triangles and one
+  // more vertex than it frees.
+  const int32_t n = static_cast<int32_t>(pass.members.size());
+  pass.face_slots = mesh_.take_dead_faces(2 * n);
+  pass.vertex_slots = mesh_.take_dead_vertices(n);
+  if (boundary_.segment_of_vertex.size() < static_cast<std::size_t>(mesh_.vertex_slots()))
+    boundary_.segment_of_vertex.resize(static_cast<std::size_t>(mesh_.vertex_slots()), -1);
+  pass.outcomes.assign(pass.members.size(), Pass::Outcome{});
+  // Attempted in space order, settled in patch order (see spatial_order.h).
+  pass.member_faces.resize(pass.members.size());
+  for (std::size_t j = 0; j < pass.members.size(); ++j) pass.member_faces[j] = pass.group[pass.members[j]];
+  spatial_order(mesh_, pass.member_faces, pass.visit);
+  const uint64_t sweep_key = pass.pass_key + (static_cast<uint64_t>(pass.sweep) << 32);
+  const bool escapes = pass.sweep == 0 || options_.escapes_every_sweep;
+  tbb::parallel_for(tbb::blocked_range<int32_t>(0, n, 1), [&](const tbb::blocked_range<int32_t>& range) {
+    for (int32_t k = range.begin(); k < range.end(); ++k) {
+      const int32_t j = pass.visit[k];
+      const int32_t t = pass.group[pass.members[j]];
+      const std::size_t in_chunk = static_cast<std::size_t>(pass.group_index[pass.members[j]]);
+      const Operator op_t = pass.ops[in_chunk];
+      const EffortPlan& plan = pass.plans[pass.efforts[in_chunk]];
+      Pass::Outcome& o = pass.outcomes[j];
+      if (!mesh_.face_alive(t) || smallest_cosine(mesh_, t) >= pass.cos_bad) continue;
+      // A time limit is honoured inside a class too (a huge mesh's class
+      // can take long); the patches skipped are simply not attempted.
+      if (out_of_time()) continue;
+      SlotAllocator slots(mesh_, {pass.face_slots[2 * j], pass.face_slots[2 * j + 1]}, {pass.vertex_slots[j]});
+      OperatorContext ctx{mesh_, *surface_, boundary_, plan.bounds, plan.sampler, AcceptMode::Strict,
+                          plan.wide_for(op_t), 0, &slots};
+      RandomStream rng(options_.seed, sweep_key, static_cast<uint64_t>(t), static_cast<uint64_t>(op_t));
+      bool shaken = false, escaped = false;
+      const bool ok = attempt_with_escapes(ctx, op_t, plan, t, pass.cos_bad, options_.assisted_tries, escapes, rng,
+                                           shaken, escaped);
+      o.ok = ok;
+      o.escaped = escaped;
+      o.edited = slots.edited();
+      // A failed move leaves the mesh bit-identical; shaking may move
+      // vertices and still leave the triangle bad.
+      o.changed = ok || o.edited || shaken;
+      o.darts = ctx.darts + 1;  // +1 marks an attempt
+      o.spare_faces = slots.spare_faces();
+      o.spare_vertices = slots.spare_vertices();
+      o.face_change = slots.face_change();
+      o.vertex_change = slots.vertex_change();
+    }
+  });
+}
+
+void Remesher::settle_class(Pass& pass) {
+  // In patch order, so the free lists are the same with any thread count.
+  PassResult& result = pass.result;
+  if (dirty_.size() < static_cast<std::size_t>(mesh_.vertex_slots())) dirty_.resize(mesh_.vertex_slots(), 0);
+  const int32_t n = static_cast<int32_t>(pass.members.size());
+  for (int32_t j = 0; j < n; ++j) {
+    Pass::Outcome& o = pass.outcomes[j];
+    if (o.darts == 0) {  // no longer bad when its class came
+      mesh_.return_dead_face(pass.face_slots[2 * j]);
+      mesh_.return_dead_face(pass.face_slots[2 * j + 1]);
+      mesh_.return_dead_vertex(pass.vertex_slots[j]);
+      continue;
+    }
+    const std::size_t g = static_cast<std::size_t>(pass.members[j]);      // in the group
+    const std::size_t i = static_cast<std::size_t>(pass.group_index[g]);  // in the chunk
+    auto& by_op = result.by_operator[static_cast<int>(pass.ops[i])];
+    ++by_op.attempts;
+    by_op.successes += o.ok;
+    ++result.counters.attempts;
+    result.counters.successes += o.ok;
+    (pass.sweep == 0 ? result.escape_runs_first_sweep : result.escape_runs_later_sweeps) += o.escaped;
+    report_.darts += o.darts - 1;
+    if (pass.chooser) pass.chooser->attempted(mesh_, i, pass.ops[i], o.ok != 0, o.darts - 1);
+    if (o.ok)
+      history_.forget(pass.chunk[i]);
+    else
+      history_.failed(mesh_, pass.chunk[i]);
+    mesh_.add_live(o.face_change, o.vertex_change);
+    for (int32_t f : o.spare_faces) mesh_.return_dead_face(f);
+    for (int32_t v : o.spare_vertices) mesh_.return_dead_vertex(v);
+    if (o.edited)
+      for (const int32_t* v = coloring_.patch_begin(g); v != coloring_.patch_end(g); ++v) dirty_[*v] = dirty_generation_;
+    // The patch holds every vertex the operator may have written.
+    if (o.changed) mark_touched(coloring_.patch_begin(g), coloring_.patch_end(g));
+  }
+}
+
+bool Remesher::start_next_sweep(Pass& pass, const OperatorCounters& at_start) {
+  const int64_t tried = pass.result.counters.attempts - at_start.attempts;
+  const int64_t fixed = pass.result.counters.successes - at_start.successes;
+  // Again while a sweep still fixes a good share of what it tries: a cheap
+  // operator finishes what it can before the next one runs. Only a
+  // relocation pass sweeps again: relocation is cheap per attempt, while a
+  // failed attractor or repeller attempt costs a dozen relocations.
+  const bool again = pass.op == Operator::Relocation && !stopped_ && !pass.budget_spent &&
+                     pass.sweep + 1 < options_.sweeps_per_pass && fixed > 0 &&
+                     static_cast<double>(fixed) >= options_.sweep_success_share * static_cast<double>(tried);
+  std::vector<int32_t> retry;
+  refresh_bad_faces(again ? &retry : nullptr);
+  if (retry.empty()) return false;
+  // The next sweep's candidates: the bad triangles this one's edits
+  // touched (their neighbourhoods changed, so the operator may now succeed
+  // there), worst first again (all are bad: no bound cuts them).
+  pass.pending = worst_first(mesh_, retry, std::numeric_limits<double>::infinity(), pass.cosines);
+  return true;
 }
 
 RemeshReport Remesher::run(Schedule& schedule) {

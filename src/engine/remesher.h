@@ -126,6 +126,35 @@ class Remesher {
   // (engine/effort_ladder.h).
   EffortPlan plan_for(int effort) const { return effort_plan(effort, options_, bounds_, surface_.get()); }
   PassResult run_pass_here(Operator op, PatchChooser* chooser);
+  // The steps of a pass (remesher.cpp), on a Pass: its candidates and the
+  // scratch of the chunk, radius group and color class it is at.
+  struct Pass;
+  // The pass's candidates (the bad set, worst first) and its fixed parts.
+  Pass start_pass(Operator op, PatchChooser* chooser);
+  // True, and stopped_ set, past the time limit or when should_stop says so.
+  bool stop_requested();
+  // The next chunk of pending candidates still bad, with their operators,
+  // efforts and patch radii, in by_rings by radius; false when none is left.
+  bool take_chunk(Pass& pass);
+  // The group of by_rings from `first` on with its patch radius (those an
+  // earlier group left bad); returns where the next group starts.
+  std::size_t take_radius_group(Pass& pass, std::size_t first);
+  // Colors the group and runs it class by class; what waits goes to later.
+  void run_radius_group(Pass& pass);
+  void color_group(Pass& pass);
+  // The class's members whose patches no earlier class edited; the others
+  // are deferred.
+  void take_class(Pass& pass, int32_t color);
+  // Trims the class to the vertex budget; false when nothing may run.
+  bool keep_within_budget(Pass& pass);
+  int64_t budget_left(const Pass& pass, Operator o) const;
+  // The class's attempts, in parallel: each writes only its outcome.
+  void attempt_class(Pass& pass);
+  // The outcomes applied to the mesh and counters, in patch order.
+  void settle_class(Pass& pass);
+  // Refreshes the bad set after a sweep; true, with the next candidates
+  // pending, when the pass sweeps again.
+  bool start_next_sweep(Pass& pass, const OperatorCounters& at_start);
   // Before the first pass's operator: sweeps of centroid smoothing
   // (kernels/centroid_smoothing.h) over the vertices of the bad triangles,
   // each sweep color by color of a VertexBlockColoring, a color's blocks
