@@ -49,10 +49,10 @@ constexpr double kNearFirst = 0.2;
 // the triangle's effort has escalated to wide voids (ctx.wide_voids, effort
 // 2 and up), a dart-thrown relocation where no step works. Below that the
 // fallback cost more than it fixed: a ring is a dozen relocations an attempt,
-// most of them for a void that is then not used (27 generated 30k meshes:
-// 77 -> 68 s, all at zero; without the fallback at any effort one of them
-// kept a triangle through 100 rounds). Returns the old positions of the
-// vertices that moved.
+// most of them for a void that is then not used; without the fallback at
+// any effort a triangle can stay for good (see docs/benchmarks.md,
+// "Why the code is as it is", ring fallback). Returns the old positions of
+// the vertices that moved.
 std::vector<SavedPosition> move_ring(OperatorContext& ctx, const VoidRegion& region, double toward,
                                      RandomStream& rng) {
   std::vector<SavedPosition> saved;

@@ -18,11 +18,10 @@
 // many more darts in acceptable places (each sample then picks the best of
 // more acceptable darts), but on marching-cubes meshes that shifted the
 // operators' balance (more injections, fewer ejections) and left long tails
-// of survivors: 11-13 rounds became 59-100 on a 100k sphere. Darts thrown
-// about the one point the cover test finds outside every ball did the same
-// on a smaller scale: the first relocation pass of a 100k sphere took 1.55 s
-// instead of 2.1 s, but a 100k hemisphere kept a triangle in 3 of 6 engine
-// seeds instead of 1.
+// of survivors. Darts thrown about the one point the cover test finds
+// outside every ball did the same on a smaller scale: faster, but more
+// survivors (see docs/benchmarks.md, "Why the code is as it is", clipped
+// pieces).
 #include <algorithm>
 #include <cmath>
 #include <utility>

@@ -95,8 +95,8 @@ bool apply_operator(Operator op, OperatorContext& ctx, int32_t t, RandomStream& 
   switch (op) {
     case Operator::Relocation: {
       // A flip that fixes t alone comes first: it moves no vertex and costs
-      // a microsecond (kiss 1M: its first pass leaves 455 obtuse instead of
-      // 2,136, and the run takes 2.0 s instead of 3.1 s).
+      // a microsecond (see docs/benchmarks.md, "Why the code is as it is",
+      // flip first).
       if (ctx.mode == AcceptMode::Strict && flip_fixes(ctx, t)) return true;
       for (int32_t v : vertices_worst_first(mesh, t))
         if (relocate_vertex(ctx, v, ctx.mode, rng)) return true;

@@ -119,8 +119,9 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
   if (!interior_star_void(mesh, v, region)) return false;
   // No point under the star can be the new apex: hopeless, no dart needed.
   // A star proven so before is known by its positions alone; in Strict mode
-  // that is asked before the fan is built (a quarter of kiss 1M's strict
-  // relocations end there).
+  // that is asked before the fan is built, since many strict relocations
+  // end there (see docs/benchmarks.md, "Why the code is as it is", hopeless
+  // stars).
   thread_local std::vector<Vec3> star;
   auto memo_knows_hopeless = [&] {
     star.assign(1, position(mesh, v));
@@ -146,11 +147,9 @@ bool relocate_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, RandomStr
     // A strict seed whose smallest angle is no smaller than that of the
     // triangles around the void is taken as it is: the darts would only
     // raise an angle that is not the neighbourhood's smallest, and they
-    // need the surface's pieces first (the seed is acceptable in a third of
-    // kiss 1M's strict relocations that reach the darts; its engine seconds
-    // 3.94 -> 3.64). Taking any
-    // acceptable seed instead lowered the minimum angle of 4 of 40 data-set
-    // runs, by up to 0.25 degrees; with this bound 38 are the same.
+    // need the surface's pieces first. Taking any acceptable seed instead
+    // lowered the minimum angle of some data-set runs; this bound keeps
+    // them (see docs/benchmarks.md, "Why the code is as it is", seeds).
     if (mode == AcceptMode::Strict) {
       const double seed_score = fan.score(seed);  // minus the largest cosine of its star's smallest angles
       if (std::isfinite(seed_score) && seed_score >= -outside_smallest_angle_cosine(mesh, region)) {

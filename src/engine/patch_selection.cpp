@@ -67,12 +67,12 @@ void patch_vertices(const CornerMesh& mesh, int32_t t, int rings, std::vector<in
 void PatchColoring::build(const CornerMesh& mesh, const std::vector<int32_t>& faces, int rings) {
   const std::size_t n = faces.size();
   // The candidates come worst first, scattered over the mesh: walked in
-  // that order, nearly every corner a walk reads was a cache miss (kiss 1M:
-  // 0.10 s for the first pass's 140,000 patches, most of the coloring). So
-  // the patches are walked in slot order (the mesh's Morton order), a block
-  // of them into one buffer (a vector per candidate cost a pass 118,000
-  // allocations), and then laid out in candidate order. The patches are the
-  // same; only the order they are found in changes.
+  // that order, nearly every corner a walk reads was a cache miss, most of
+  // the coloring's time (see docs/benchmarks.md, "Why the code is as it is",
+  // coloring). So the patches are walked in slot order (the mesh's
+  // Morton order), a block of them into one buffer (a vector per candidate
+  // cost a pass 118,000 allocations), and then laid out in candidate order.
+  // The patches are the same; only the order they are found in changes.
   std::vector<std::pair<int32_t, int32_t>> by_slot(n);  // (face, candidate): distinct pairs
   for (std::size_t i = 0; i < n; ++i) by_slot[i] = {faces[i], static_cast<int32_t>(i)};
   sort_distinct(by_slot);

@@ -25,18 +25,18 @@ struct RemeshOptions {
   int stuck_rounds_before_flipping = 1;  // effort from which flip-then-relocate
   // The effort from which a failed strict attempt is retried in
   // the partial-improvement mode (commit when the patch's obtuse count
-  // drops). 0, from the first attempt: on marching-cubes meshes the first
-  // relocation pass then left 16% of the obtuse triangles, not 44%, and a
-  // 1M sphere took 52 s, not 84-91 s (both with failures_per_effort at 5);
-  // the data set is level (docs/benchmarks.md).
+  // drops). 0, from the first attempt: the first relocation pass then
+  // leaves far fewer obtuse triangles on marching-cubes meshes, sooner,
+  // and the data set is level (see docs/benchmarks.md,
+  // "Why the code is as it is", improving retry).
   int stuck_rounds_before_relaxing = 0;
   int stuck_rounds_before_shaking = 4;   // effort from which the escapes and the shaking run around survivors
   // A triangle that has failed this many attempts gets one more effort level
-  // than the round's, on its own (0: the round's effort for all). 2, was 5:
-  // with the improving retry from the start, escalating sooner ends
-  // marching-cubes runs in 3-5 rounds instead of 8-18 (27 generated 30k
-  // meshes: 29 s against 37 s); 1 was faster still but left a triangle of
-  // the hemisphere in 1 of 5 engine seeds, 2 none.
+  // than the round's, on its own (0: the round's effort for all). 2: with
+  // the improving retry from the start, escalating sooner ends
+  // marching-cubes runs in fewer rounds; 1 was faster still but left a
+  // triangle on one seed (see docs/benchmarks.md,
+  // "Why the code is as it is", escalation).
   int failures_per_effort = 2;
   int assisted_tries = 6;  // moves tried per neighbour in an assisted relocation
   int sweeps_per_pass = 4;  // a pass retries what its own edits touched, at most this many sweeps in all
@@ -47,8 +47,8 @@ struct RemeshOptions {
   // the triangles the pass's own edits touched, mostly by the shaking that
   // ended their failed first attempt: the operator and the cheap retries get
   // the fresh chance there (and shaking still runs), while the escapes
-  // cost a few milliseconds each and won 3-6% of their calls (beast: 2,600
-  // of them won 118). Off: beast 13 -> 12 rounds, CPU 21 s -> 15 s (docs/benchmarks.md).
+  // cost a few milliseconds each and win few of their calls (see
+  // docs/benchmarks.md, "Why the code is as it is", escapes).
   bool escapes_every_sweep = false;
   // Sweeps of centroid smoothing over the vertices of the bad triangles
   // before the first pass's operator (0: none, and no clean-up before

@@ -341,10 +341,9 @@ int Remesher::effort_for(int32_t t) const {
   // starts again from the cheapest plan and climbs again: a triangle the
   // top plan has not fixed during that dwell also gets the lower plans
   // again (fewer darts, no shaking, the tighter fold bounds) between its
-  // further top attempts. 27 generated 30k meshes at engine seeds 1-8: the
-  // same minimum angles and survivors, 150 s against 165 s, the longest
-  // tails shortest (a torus 9.3 -> 2.5 s); the 20M sphere reached zero in
-  // 63 rounds where it had kept 2 triangles through 100.
+  // further top attempts, which shortens the longest tails and lets the
+  // largest meshes reach zero (see docs/benchmarks.md,
+  // "Why the code is as it is", effort cycle).
   const int top = top_effort(options_);
   return e <= top ? e : std::min(e % (2 * top + 1), top);
 }

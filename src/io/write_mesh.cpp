@@ -66,9 +66,9 @@ class BufferedFile {
     }
 #if defined(__linux__)
     // Start writing this piece to disk now, while the next is formatted, so
-    // that the final fsync waits only for the last ones (it waited 16 ms of
-    // the 35 ms a 25 MB PLY took, now 13 ms). A hint: its failure changes
-    // nothing.
+    // that the final fsync waits only for the last ones, not for half the
+    // write (see docs/benchmarks.md, "Why the code is as it is", fsync). A
+    // hint: its failure changes nothing.
     ::sync_file_range(fd_, static_cast<off_t>(written_), static_cast<off_t>(buffer_.size()), SYNC_FILE_RANGE_WRITE);
 #endif
     written_ += buffer_.size();

@@ -162,7 +162,8 @@ SurfaceIndex::SurfaceIndex(const FlatMesh& input, BoundaryLater) : embree_(new E
   // one-geometry scene is built by Embree's two-level builder, which builds
   // each geometry at the geometry's quality (medium, a SAH build, unless set),
   // not the scene's. Queries are filtered exactly afterwards, so only their
-  // speed could differ: 1M kiss build 0.42 -> 0.18 s, the passes the same.
+  // speed could differ: the build takes under half the time, the passes
+  // the same (see docs/benchmarks.md, "Why the code is as it is", BVH).
   rtcSetSceneBuildQuality(embree_->triangles, RTC_BUILD_QUALITY_LOW);
   RTCGeometry geom = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
   rtcSetGeometryBuildQuality(geom, RTC_BUILD_QUALITY_LOW);

@@ -5,19 +5,18 @@
 // run allocates a few hundred megabytes in arrays of megabytes each (the
 // file's bytes, positions, corner tables, the surface index), and on a
 // virtual machine every first touch of a 4 KiB page is a costly fault
-// (8.5 microseconds here, against 0.12 ms for a whole 2 MiB huge page: a
-// 37th of the cost per byte). So the program's operator new gives every
-// allocation of 1 MiB or more (those glibc maps anyway, see below) whole
-// huge pages: the block starts on a 2 MiB boundary, is rounded up to whole
-// huge pages, and asks for huge pages on all of it. Asking only for the
-// 2 MiB-aligned part of an ordinary block, as before, left a block's first
-// and last partial huge pages small (a 4 MB coordinate array got one huge
-// page of two) and blocks under 4 MiB without any; kiss 1M then took
-// 32,700 faults and 1.29 s on two threads, and now 7,700 and 1.08 s, with
-// byte-identical output. The cost is the unused end of a block's last huge
-// page, under 2 MiB per live block: kiss 1M's peak went from 250 MB to 254
-// MB, the 1M sphere's from 253 MB to 265 MB. Smaller blocks are left as
-// they are (a huge page for them would only waste memory).
+// (a huge page's fault costs far less per byte; see docs/benchmarks.md,
+// "Why the code is as it is", huge pages). So the program's operator new
+// gives every allocation of 1 MiB or more (those glibc maps anyway, see
+// below) whole huge pages: the block starts on a 2 MiB boundary, is rounded
+// up to whole huge pages, and asks for huge pages on all of it. Asking only
+// for the 2 MiB-aligned part of an ordinary block, as before, left a
+// block's first and last partial huge pages small (a 4 MB coordinate array
+// got one huge page of two) and blocks under 4 MiB without any, so most
+// faults stayed.
+// The cost is the unused end of a block's last huge page, under 2 MiB per
+// live block, a few percent of the peak. Smaller blocks are left as they
+// are (a huge page for them would only waste memory).
 //
 // Only the command-line program does this (a library must not replace its
 // host's operator new); glibc's own switch, GLIBC_TUNABLES=
@@ -30,9 +29,9 @@
 // the heap afterwards, and a heap does not give freed memory back while
 // anything above it lives. Set-up frees blocks of tens of megabytes (the
 // file's bytes, the input arrays once the engine holds the mesh), so the
-// passes' arrays of a few megabytes then filled the heap: kiss 1M peaked at
-// 338 MB, and at 256 MB with the threshold fixed, in the same time
-// (GLIBC_TUNABLES=glibc.malloc.mmap_threshold=1048576 does it elsewhere).
+// passes' arrays of a few megabytes then filled the heap, raising the peak
+// by a third at the same speed (GLIBC_TUNABLES=
+// glibc.malloc.mmap_threshold=1048576 does it elsewhere).
 #include <sys/mman.h>
 #if defined(__GLIBC__)
 #include <malloc.h>
