@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "kernels/operator.h"
+#include "mesh/vertex_rings.h"
 
 namespace ninety {
 
@@ -27,22 +28,9 @@ void set_position(CornerMesh& mesh, int32_t v, Vec3 p) {
 }  // namespace
 
 void faces_near_vertex(const CornerMesh& mesh, int32_t v, std::vector<int32_t>& out) {
-  std::vector<int32_t> ring{v}, corners, star;
-  mesh.corners_around(v, corners);
-  for (int32_t c : corners) {
-    ring.push_back(mesh.V[CornerMesh::next(c)]);
-    ring.push_back(mesh.V[CornerMesh::prev(c)]);
-  }
-  const std::size_t one_ring = ring.size();
-  for (std::size_t i = 1; i < one_ring; ++i) {
-    mesh.corners_around(ring[i], corners);
-    for (int32_t c : corners) {
-      ring.push_back(mesh.V[CornerMesh::next(c)]);
-      ring.push_back(mesh.V[CornerMesh::prev(c)]);
-    }
-  }
+  std::vector<int32_t> ring{v}, star;
+  walk_rings(mesh, ring, 2, RingSteps::Both);
   std::sort(ring.begin(), ring.end());
-  ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
   out.clear();
   for (int32_t u : ring) {
     vertex_star(mesh, u, star);

@@ -8,11 +8,11 @@
 #include <cmath>
 
 #include "kernels/boundary_removal.h"
+#include "mesh/degrees.h"
 
 namespace ninety {
 
 namespace {
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
 // The largest turn of the boundary at the vertex that still counts as straight.
 constexpr double kStraightTurn = 5.0;
 
@@ -38,7 +38,7 @@ bool remove_boundary_vertex_on_trial(CornerMesh& mesh, int32_t v, BoundaryRemova
   if (mesh.is_pinned(v) || !mesh.is_boundary_vertex(v) || !build_boundary_fan(mesh, v, fan) || fan.faces.size() != 2) return false;
   const int32_t r0 = fan.ring[0], r1 = fan.ring[1], r2 = fan.ring[2];
   const Vec3 pv = position(mesh, v), p0 = position(mesh, r0), p2 = position(mesh, r2);
-  if (dot(normalized(pv - p2), normalized(p0 - pv)) < std::cos(kStraightTurn * kDegree)) return false;
+  if (dot(normalized(pv - p2), normalized(p0 - pv)) < std::cos(kStraightTurn * kRadiansPerDegree)) return false;
   if (!mesh.is_boundary_vertex(r1) && mesh.valence(r1) - 1 < 3) return false;
   if (mesh.joined(r0, r2)) return false;
   record.vertex = v;
@@ -105,7 +105,7 @@ bool remove_boundary_vertex(OperatorContext& ctx, int32_t v, RandomStream& rng) 
   // The fan is (r0, r1, v), (r1, r2, v); the boundary runs r2 -> v -> r0.
   const int32_t r0 = fan.ring[0], r1 = fan.ring[1], r2 = fan.ring[2];
   const Vec3 pv = position(mesh, v), p0 = position(mesh, r0), p2 = position(mesh, r2);
-  if (dot(normalized(pv - p2), normalized(p0 - pv)) < std::cos(kStraightTurn * kDegree)) return false;
+  if (dot(normalized(pv - p2), normalized(p0 - pv)) < std::cos(kStraightTurn * kRadiansPerDegree)) return false;
   // r1 loses a triangle; the edge r2 -> r0 must not exist yet.
   const bool r1_inside = !mesh.is_boundary_vertex(r1);
   if (r1_inside && mesh.valence(r1) - 1 < 3) return false;

@@ -8,7 +8,7 @@
 #include <functional>
 #include <vector>
 
-#include "kernels/random_stream.h"
+#include "mesh/random_stream.h"
 #include "mesh/vec3.h"
 
 namespace ninety {

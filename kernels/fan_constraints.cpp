@@ -6,39 +6,20 @@
 #include <limits>
 #include <optional>
 
+#include "mesh/degrees.h"
 #include "surface/surface_index.h"
 
 namespace ninety {
 
 namespace {
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
 constexpr double kReject = -std::numeric_limits<double>::infinity();
 }  // namespace
-
-double cos_degrees(double degrees) { return degrees == 90.0 ? 0.0 : std::cos(degrees * kDegree); }
 
 void AngleBounds::finalize() {
   cos_max = cos_degrees(max_angle - margin);
   cos_min = cos_degrees(min_angle + margin);
   cos_fold = cos_degrees(fold_angle);
   cos_crease = cos_degrees(crease_angle);
-}
-
-void triangle_angles(Vec3 a, Vec3 b, Vec3 c, double out[3]) {
-  const Vec3 p[3] = {a, b, c};
-  for (int k = 0; k < 3; ++k) {
-    Vec3 u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
-    out[k] = std::atan2(norm(cross(u, v)), dot(u, v)) / kDegree;
-  }
-}
-
-bool is_bad_triangle(Vec3 a, Vec3 b, Vec3 c, double cos_max) {
-  const Vec3 p[3] = {a, b, c};
-  for (int k = 0; k < 3; ++k) {
-    Vec3 u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
-    if (dot(u, v) < cos_max * std::sqrt(norm2(u) * norm2(v))) return true;
-  }
-  return false;
 }
 
 FanConstraints::FanConstraints(const CornerMesh& mesh, const VoidRegion& region, const AngleBounds& bounds,
@@ -101,7 +82,7 @@ FanConstraints::FanConstraints(const CornerMesh& mesh, const VoidRegion& region,
   }
   for (const Corner& c : corners)
     if (!all_numbers || c.cosine <= smallest + kSlack)
-      old_max_angle_ = std::max(old_max_angle_, std::atan2(norm(cross(c.u, c.v)), dot(c.u, c.v)) / kDegree);
+      old_max_angle_ = std::max(old_max_angle_, std::atan2(norm(cross(c.u, c.v)), dot(c.u, c.v)) / kRadiansPerDegree);
 }
 
 bool FanConstraints::obtuse_by_sign(Vec3 p, int32_t allowed) const {
@@ -182,7 +163,7 @@ double FanConstraints::score_relaxed(Vec3 p) const {
     largest_angle_cos = std::min(largest_angle_cos, c_large);
     worst_cos = std::max(worst_cos, c_small);
   }
-  const double max_angle = obtuse > 0 ? std::acos(std::clamp(largest_angle_cos, -1.0, 1.0)) / kDegree : 0.0;
+  const double max_angle = obtuse > 0 ? std::acos(std::clamp(largest_angle_cos, -1.0, 1.0)) / kRadiansPerDegree : 0.0;
   if (obtuse > old_obtuse_) return kReject;
   if (mode_ == AcceptMode::Improving && obtuse >= old_obtuse_) return kReject;
   if (obtuse > 0 && max_angle > std::max(old_max_angle_, bounds_.max_angle) - bounds_.margin) return kReject;

@@ -16,6 +16,7 @@
 #include "kernels/dart_sampler.h"
 #include "kernels/void_region.h"
 #include "mesh/vec3.h"
+#include "quality/angles.h"
 
 namespace ninety {
 
@@ -43,13 +44,6 @@ enum class AcceptMode {
   NonWorsening,  // no more obtuse, max angle not up, min angle not below floor
   Improving,     // NonWorsening and strictly fewer obtuse triangles
 };
-
-// cos of an angle in degrees, exactly 0 at 90 (so a right angle is not obtuse).
-double cos_degrees(double degrees);
-// A triangle's angles in degrees, robust (atan2 of |cross| and dot).
-void triangle_angles(Vec3 a, Vec3 b, Vec3 c, double out[3]);
-// True when some angle of (a, b, c) exceeds max_angle (exact cosine test).
-bool is_bad_triangle(Vec3 a, Vec3 b, Vec3 c, double cos_max);
 
 class FanConstraints {
  public:

@@ -30,6 +30,7 @@
 #include "kernels/ball_cover.h"
 #include "kernels/fan_constraints.h"
 #include "kernels/halfspace_program.h"
+#include "mesh/degrees.h"
 
 namespace ninety {
 
@@ -42,7 +43,6 @@ constexpr int kMaxPolygon = 256;
 // The fold wedge is widened by this much (degrees), so rounding in its
 // planes can only keep a point the exact test rejects, never the reverse.
 constexpr double kWedgeSlack = 1e-6;
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
 // Pieces smaller than this, relative to the longest ring edge squared, are
 // no piece: a dart lands in one with odds of 1e-14, and rounding alone
 // decides whether such a sliver survives the clipping.
@@ -79,9 +79,9 @@ bool FanConstraints::fold_wedges(std::vector<Vec3>& wedge) const {
   thread_local Opening last;
   if (last.cos_fold != bounds_.cos_fold) {
     last.cos_fold = bounds_.cos_fold;
-    last.fold = std::acos(std::clamp(bounds_.cos_fold, -1.0, 1.0)) / kDegree + kWedgeSlack;
-    last.s = std::sin(last.fold * kDegree);
-    last.c = std::cos(last.fold * kDegree);
+    last.fold = std::acos(std::clamp(bounds_.cos_fold, -1.0, 1.0)) / kRadiansPerDegree + kWedgeSlack;
+    last.s = std::sin(last.fold * kRadiansPerDegree);
+    last.c = std::cos(last.fold * kRadiansPerDegree);
   }
   if (!(last.fold < 90.0)) return false;
   const double s = last.s, c = last.c;

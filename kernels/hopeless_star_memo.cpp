@@ -4,7 +4,7 @@
 #include <array>
 #include <cstring>
 
-#include "kernels/random_stream.h"
+#include "mesh/random_stream.h"
 
 namespace ninety {
 

@@ -37,12 +37,13 @@
 #include <limits>
 
 #include "kernels/operator.h"
+#include "mesh/degrees.h"
+#include "mesh/vertex_rings.h"
 
 namespace ninety {
 
 namespace {
 
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
 constexpr double kInfeasible = std::numeric_limits<double>::infinity();
 // How far under the bound the search aims, degrees: room for the margin and
 // for the projection's small error.
@@ -261,7 +262,7 @@ class JointProblem {
       // cosine says so without the arc cosine (a slack far above rounding,
       // so the angles that do count are exactly as before).
       if (c > cos_target_ + kCosineSlack && (!soft_[i] || c < cos_floor_target_ - kCosineSlack)) continue;
-      const double angle = std::acos(std::clamp(c, -1.0, 1.0)) / kDegree;
+      const double angle = std::acos(std::clamp(c, -1.0, 1.0)) / kRadiansPerDegree;
       if (angle > target) s += (angle - target) * (angle - target);
       if (soft_[i] && angle < floor_target) s += (floor_target - angle) * (floor_target - angle);
     }
@@ -276,8 +277,8 @@ class JointProblem {
   static constexpr double kCosineSlack = 1e-9;
   OperatorContext& ctx_;
   // Cosines of the search's targets (see face_penalty).
-  const double cos_target_ = std::cos((ctx_.bounds.max_angle - kTargetSlack) * kDegree);
-  const double cos_floor_target_ = std::cos((ctx_.bounds.min_angle + kTargetSlack) * kDegree);
+  const double cos_target_ = std::cos((ctx_.bounds.max_angle - kTargetSlack) * kRadiansPerDegree);
+  const double cos_floor_target_ = std::cos((ctx_.bounds.min_angle + kTargetSlack) * kRadiansPerDegree);
   std::vector<int32_t> movable_;
   std::vector<Vec3> start_;
   std::vector<int32_t> faces_;
@@ -293,19 +294,9 @@ class JointProblem {
 // The interior vertices within `depth` edges of v, v first, in a fixed order.
 std::vector<int32_t> movable_around(const CornerMesh& mesh, int32_t v, int depth) {
   std::vector<int32_t> out{v}, corners;
-  std::size_t begin = 0;
-  for (int d = 0; d < depth; ++d) {
-    const std::size_t end = out.size();
-    for (std::size_t i = begin; i < end; ++i) {
-      mesh.corners_around(out[i], corners);
-      for (int32_t c : corners) {
-        const int32_t w = mesh.V[CornerMesh::next(c)];
-        if (mesh.is_boundary_or_pinned(w) || std::find(out.begin(), out.end(), w) != out.end()) continue;
-        out.push_back(w);
-      }
-    }
-    begin = end;
-  }
+  walk_rings(mesh, out, depth, RingSteps::NextOnly, corners, [&](int32_t w) {
+    return !mesh.is_boundary_or_pinned(w) && std::find(out.begin(), out.end(), w) == out.end();
+  });
   return out;
 }
 
@@ -339,11 +330,11 @@ bool search(OperatorContext& ctx, JointProblem& problem, int32_t bad_before, con
       const Vec3 nrm = problem.vertex_normal(k);
       const Vec3 axis = std::fabs(nrm.x) < 0.6 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
       const Vec3 t1 = normalized(cross(nrm, axis)), t2 = cross(nrm, t1);
-      const double offset = rng.uniform() * (2.0 * 3.14159265358979323846 / kDirections);
+      const double offset = rng.uniform() * (2.0 * kPi / kDirections);
       double best = now;
       Vec3 best_point = here;
       for (int d = 0; d < kDirections; ++d) {
-        const double a = offset + d * (2.0 * 3.14159265358979323846 / kDirections);
+        const double a = offset + d * (2.0 * kPi / kDirections);
         const Vec3 q = here + step[k] * (std::cos(a) * t1 + std::sin(a) * t2);
         // `here` lies on the surface, step[k] from q: the closest point is
         // within that (the unbounded search visited far more of the tree).

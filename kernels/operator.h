@@ -11,9 +11,9 @@
 
 #include "kernels/dart_sampler.h"
 #include "kernels/fan_constraints.h"
-#include "kernels/random_stream.h"
 #include "kernels/void_region.h"
 #include "mesh/corner_mesh.h"
+#include "mesh/random_stream.h"
 #include "surface/surface_index.h"
 
 namespace ninety {

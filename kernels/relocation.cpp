@@ -16,12 +16,11 @@
 #include "kernels/recent_answers.h"
 #include "kernels/steps_toward.h"
 #include "kernels/surface_domain.h"
+#include "mesh/degrees.h"
 
 namespace ninety {
 
 namespace {
-
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
 // The preference's value where the fan accepts p, else -infinity. The
 // preference is asked first: a point it refuses (an attractor's pull that
@@ -73,7 +72,7 @@ bool relocate_boundary_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, 
   const int32_t before = region.ring.back(), after = region.ring.front();
   const Vec3 pv = position(mesh, v);
   const Vec3 d0 = normalized(pv - position(mesh, before)), d1 = normalized(position(mesh, after) - pv);
-  if (dot(d0, d1) < std::cos(track.corner_angle * kDegree)) return false;
+  if (dot(d0, d1) < std::cos(track.corner_angle * kRadiansPerDegree)) return false;
   // An input vertex with a sharp turn is a corner too, wherever its neighbours are.
   const auto& seg = ctx.surface.boundary_segments();
   const int32_t s = track.segment_of_vertex[v];
@@ -84,7 +83,7 @@ bool relocate_boundary_vertex(OperatorContext& ctx, int32_t v, AcceptMode mode, 
       if (track.next_segment[q] != s) continue;
       Vec3 din = normalized(s0 - ctx.surface.vertex(seg[2 * q]));
       Vec3 dout = normalized(ctx.surface.vertex(seg[2 * s + 1]) - s0);
-      if (dot(din, dout) < std::cos(track.corner_angle * kDegree)) return false;
+      if (dot(din, dout) < std::cos(track.corner_angle * kRadiansPerDegree)) return false;
       break;
     }
   }

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "kernels/operator.h"
+#include "mesh/vertex_rings.h"
 
 namespace ninety {
 
@@ -15,16 +16,9 @@ int shake_neighbourhood(OperatorContext& ctx, int32_t t, int rings, RandomStream
   CornerMesh& mesh = ctx.mesh;
   if (!mesh.face_alive(t)) return 0;
   // The triangle's vertices and those within `rings` edges, in a fixed order.
-  std::vector<int32_t> vertices{mesh.V[3 * t], mesh.V[3 * t + 1], mesh.V[3 * t + 2]}, corners;
-  for (int r = 0; r < rings; ++r) {
-    const std::size_t n = vertices.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      mesh.corners_around(vertices[i], corners);
-      for (int32_t c : corners) vertices.push_back(mesh.V[CornerMesh::next(c)]);
-    }
-    std::sort(vertices.begin(), vertices.end());
-    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-  }
+  std::vector<int32_t> vertices{mesh.V[3 * t], mesh.V[3 * t + 1], mesh.V[3 * t + 2]};
+  walk_rings(mesh, vertices, rings, RingSteps::NextOnly);
+  if (rings > 0) std::sort(vertices.begin(), vertices.end());  // rings 0: the triangle's order
   int moved = 0;
   for (int32_t v : vertices) {
     if (!mesh.vertex_alive(v) || mesh.is_boundary_or_pinned(v)) continue;

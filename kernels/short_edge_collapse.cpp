@@ -8,6 +8,7 @@
 
 #include "kernels/centroid_smoothing.h"
 #include "kernels/steps_toward.h"
+#include "mesh/degrees.h"
 
 namespace ninety {
 
@@ -19,7 +20,7 @@ std::array<int32_t, 2> sliver_edge(const CornerMesh& mesh, int32_t t, double sli
     const double c = corner_cosine(mesh, 3 * t + k);
     if (c > largest_cos) largest_cos = c, smallest = k;
   }
-  if (!(largest_cos > std::cos(sliver_degrees * 3.14159265358979323846 / 180.0))) return {-1, -1};
+  if (!(largest_cos > std::cos(sliver_degrees * kPi / 180.0))) return {-1, -1};
   const int32_t u = mesh.V[3 * t + (smallest + 1) % 3], w = mesh.V[3 * t + (smallest + 2) % 3];
   if (mesh.is_boundary_or_pinned(u) || mesh.is_boundary_or_pinned(w)) return {-1, -1};
   return {u, w};

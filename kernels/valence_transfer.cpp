@@ -46,6 +46,7 @@
 #include "kernels/boundary_removal.h"
 #include "kernels/edge_flip.h"
 #include "kernels/operator.h"
+#include "mesh/vertex_rings.h"
 
 namespace ninety {
 
@@ -72,18 +73,8 @@ void add_stars(const CornerMesh& mesh, const std::vector<int32_t>& vertices, std
 
 // The triangles around the vertices within `depth` edges of v.
 std::vector<int32_t> faces_within(const CornerMesh& mesh, int32_t v, int depth) {
-  std::vector<int32_t> vertices{v}, corners, faces;
-  std::size_t begin = 0;
-  for (int d = 0; d < depth; ++d) {
-    const std::size_t end = vertices.size();
-    for (std::size_t i = begin; i < end; ++i) {
-      mesh.corners_around(vertices[i], corners);
-      for (int32_t c : corners)
-        for (int32_t w : {mesh.V[CornerMesh::next(c)], mesh.V[CornerMesh::prev(c)]})
-          if (std::find(vertices.begin(), vertices.end(), w) == vertices.end()) vertices.push_back(w);
-    }
-    begin = end;
-  }
+  std::vector<int32_t> vertices{v}, faces;
+  walk_rings(mesh, vertices, depth, RingSteps::Both);
   add_stars(mesh, vertices, faces);
   return faces;
 }

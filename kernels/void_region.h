@@ -63,7 +63,6 @@ bool refill_shrinks_small_component(const CornerMesh& mesh, const VoidRegion& re
 // the new vertex. Slots come from `slots` (the removed ones first).
 int32_t refill_void(CornerMesh& mesh, const VoidRegion& region, Vec3 p, SlotAllocator& slots);
 
-inline Vec3 position(const CornerMesh& mesh, int32_t v) { return {mesh.x[v], mesh.y[v], mesh.z[v]}; }
 // The cosine of the angle at corner c, between the edges to the next and
 // the previous corner's vertices.
 inline double corner_cosine(const CornerMesh& mesh, int32_t c) {

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "kernels/surface_domain.h"
+#include "mesh/degrees.h"
 
 namespace ninety {
 
@@ -17,7 +18,6 @@ constexpr int kFewestTriangles = 3;  // fewer give p three or four triangles
 // The wedge angles at u tried, widest first: near 180 leaves the two new
 // triangles at u nearly right-angled, narrower moves u further.
 constexpr double kWedgeDegrees[] = {176.0, 168.0, 155.0};
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
 // The corner of triangle f at vertex x, or -1.
 int32_t corner_at(const CornerMesh& mesh, int32_t f, int32_t x) {
@@ -83,7 +83,7 @@ double kept_angle_at(const CornerMesh& mesh, const VoidRegion& fan, Vec3 q) {
     const Vec3 x = position(mesh, fan.ring[i]) - q, y = position(mesh, fan.ring[i + 1]) - q;
     sum += std::atan2(norm(cross(x, y)), dot(x, y));
   }
-  return sum / kDegree;
+  return sum / kRadiansPerDegree;
 }
 
 // Moves interior vertex u, keeping its triangles outside the wedge strictly

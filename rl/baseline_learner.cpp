@@ -1,7 +1,7 @@
 // The non-learning baselines (see baseline_learner.h).
 #include "rl/baseline_learner.h"
 
-#include "kernels/random_stream.h"
+#include "mesh/random_stream.h"
 #include "rl/features.h"
 
 namespace ninety::rl {

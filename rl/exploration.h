@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "kernels/random_stream.h"
+#include "mesh/random_stream.h"
 #include "rl/mlp.h"
 
 namespace ninety::rl {

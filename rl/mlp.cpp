@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "kernels/random_stream.h"
+#include "mesh/random_stream.h"
 
 namespace ninety::rl {
 

@@ -4,8 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "kernels/fan_constraints.h"
-#include "kernels/void_region.h"
+#include "quality/angles.h"
 
 namespace ninety::rl {
 

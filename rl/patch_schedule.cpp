@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "kernels/random_stream.h"
+#include "mesh/random_stream.h"
 #include "rl/exploration.h"
 
 namespace ninety::rl {

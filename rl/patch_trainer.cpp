@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "engine/remesher.h"
-#include "kernels/random_stream.h"
+#include "mesh/random_stream.h"
 #include "rl/patch_schedule.h"
 
 namespace ninety::rl {

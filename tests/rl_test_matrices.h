@@ -3,7 +3,7 @@
 #pragma once
 #include <cstdint>
 
-#include "kernels/random_stream.h"
+#include "mesh/random_stream.h"
 #include "rl/mlp.h"
 
 namespace ninety::test {

@@ -14,6 +14,7 @@
 #include "generate/implicit_shapes.h"
 #include "kernels/centroid_smoothing.h"
 #include "mesh/corner_mesh_integrity.h"
+#include "mesh/degrees.h"
 #include "operator_bench.h"
 #include "test_support.h"
 
@@ -75,10 +76,10 @@ TEST_CASE("smoothing: a vertex its centroid would not improve is left bit-identi
 TEST_CASE("smoothing: a move that would lower the star's smallest angle is refused", "[smoothing]") {
   // Pareto, not a trade: the star's smallest angle never falls, even for
   // fewer obtuse triangles. star_improves is the judge of every move.
-  StarQuality before{2, std::cos(100 * 3.14159265358979 / 180), std::cos(30 * 3.14159265358979 / 180)};
+  StarQuality before{2, std::cos(100 * kRadiansPerDegree), std::cos(30 * kRadiansPerDegree)};
   StarQuality fewer_obtuse_thinner = before;
   fewer_obtuse_thinner.obtuse = 1;
-  fewer_obtuse_thinner.smallest_cos = std::cos(29 * 3.14159265358979 / 180);
+  fewer_obtuse_thinner.smallest_cos = std::cos(29 * kRadiansPerDegree);
   CHECK_FALSE(star_improves(before, fewer_obtuse_thinner, 0.0));
   StarQuality fewer_obtuse = before;
   fewer_obtuse.obtuse = 1;
@@ -86,10 +87,10 @@ TEST_CASE("smoothing: a move that would lower the star's smallest angle is refus
   StarQuality same = before;
   CHECK_FALSE(star_improves(before, same, 0.0));  // nothing better: no move
   StarQuality lower_largest = before;
-  lower_largest.largest_cos = std::cos(95 * 3.14159265358979 / 180);
+  lower_largest.largest_cos = std::cos(95 * kRadiansPerDegree);
   CHECK(star_improves(before, lower_largest, 0.0));
   StarQuality wider_largest = fewer_obtuse;
-  wider_largest.largest_cos = std::cos(101 * 3.14159265358979 / 180);
+  wider_largest.largest_cos = std::cos(101 * kRadiansPerDegree);
   CHECK_FALSE(star_improves(before, wider_largest, 0.0));
 }
 

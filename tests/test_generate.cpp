@@ -22,9 +22,12 @@
 #include "generate/punch_holes.h"
 #include "generate/rng.h"
 #include "generate/subdivide.h"
+#include "mesh/degrees.h"
 #include "quality/mesh_stats.h"
 
 using ninety::FlatMesh;
+using ninety::kDegreesPerRadian;
+using ninety::kPi;
 namespace gen = ninety::generate;
 
 namespace {
@@ -195,7 +198,7 @@ Geometry geometry(const FlatMesh& m) {
       const double* a = e[k];
       const double* b = e[(k + 2) % 3];
       const double dot = -(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
-      const double ang = std::atan2(cross, dot) * 180.0 / 3.14159265358979323846;
+      const double ang = std::atan2(cross, dot) * kDegreesPerRadian;
       g.min_angle_deg = std::min(g.min_angle_deg, ang);
       g.max_angle_deg = std::max(g.max_angle_deg, ang);
       is_obtuse = is_obtuse || dot < 0.0;
@@ -233,7 +236,7 @@ TEST_CASE("generate: marching cubes sphere is a closed outward genus-0 manifold"
   CHECK(m.num_faces() < 60000);
   const Geometry g = geometry(m);
   const double h = cell_size(gen::Shape::Sphere, res);
-  CHECK(g.signed_volume == Approx(4.0 / 3.0 * 3.14159265358979 ).epsilon(0.02));
+  CHECK(g.signed_volume == Approx(4.0 / 3.0 * kPi ).epsilon(0.02));
   CHECK(g.min_area > 1e-12 * h * h);
   CHECK(g.min_angle_deg > 0.0);
   std::printf("marching cubes sphere res %d: %zu triangles, obtuse %.1f%%, min angle %.3g deg, "
@@ -305,7 +308,7 @@ TEST_CASE("generate: marching cubes surface that leaves the box is open unless c
   const FlatMesh closed = gen::marching_cubes(ball, grid);
   require_manifold(closed, true);
   CHECK(topology(closed).euler == 2);
-  CHECK(geometry(closed).signed_volume == Approx(2.0 / 3.0 * 3.14159265358979).epsilon(0.03));
+  CHECK(geometry(closed).signed_volume == Approx(2.0 / 3.0 * kPi).epsilon(0.03));
 }
 
 TEST_CASE("generate: marching cubes grid set-up and argument checks", "[generate]") {

@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "kernels/halfspace_program.h"
-#include "kernels/random_stream.h"
+#include "mesh/random_stream.h"
 
 using namespace ninety;
 

@@ -4,13 +4,14 @@
 #include <cmath>
 
 #include "kernels/hopeless_star_memo.h"
+#include "mesh/degrees.h"
 
 using namespace ninety;
 
 TEST_CASE("hopeless star memo: remembers exact geometry only", "[memo]") {
   std::vector<Vec3> star{{0.1, 0.2, 0.3}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
   const int32_t v = 123456;
-  const double fold40 = std::cos(40.0 * M_PI / 180), fold65 = std::cos(65.0 * M_PI / 180);  // cos_fold
+  const double fold40 = std::cos(40.0 * kRadiansPerDegree), fold65 = std::cos(65.0 * kRadiansPerDegree);  // cos_fold
   CHECK_FALSE(HopelessStarMemo::known(v, star, fold40));
   HopelessStarMemo::remember(v, star, fold40);
   CHECK(HopelessStarMemo::known(v, star, fold40));

@@ -10,6 +10,7 @@
 #include "generate/open_surfaces.h"
 #include "io/read_mesh.h"
 #include "mesh/corner_mesh.h"
+#include "mesh/degrees.h"
 #include "quality/contract_check.h"
 #include "quality/mesh_repair.h"
 #include "quality/mesh_stats.h"
@@ -179,7 +180,6 @@ TEST_CASE("repair: a Moebius band gets an orientation seam", "[repair]") {
   // A strip of 2 x 6 vertices whose ends are joined with a half twist.
   FlatMesh band;
   constexpr int kSteps = 6;
-  constexpr double kPi = 3.14159265358979323846;
   for (int i = 0; i < kSteps; ++i) {
     const double t = 2 * kPi * i / kSteps, w = 0.3;
     for (int side : {-1, 1}) {

@@ -16,6 +16,7 @@
 #include "kernels/operator.h"
 #include "kernels/wedge_injection.h"
 #include "mesh/corner_mesh_integrity.h"
+#include "mesh/degrees.h"
 #include "operator_bench.h"
 #include "test_support.h"
 
@@ -219,7 +220,7 @@ TEST_CASE("operators: a strict relocation whose seed is worse than its surroundi
   Bench b(f);
   auto ctx = b.context();
   // The seed: the lattice point, whose star's smallest angle is 54.2 degrees.
-  const double seed_smallest = std::atan2(std::sqrt(3.0) / 2, 0.625) * 180 / 3.14159265358979323846;
+  const double seed_smallest = std::atan2(std::sqrt(3.0) / 2, 0.625) * kDegreesPerRadian;
   RandomStream rng(1, 0);
   REQUIRE(relocate_vertex(ctx, v, AcceptMode::Strict, rng));
   CHECK(ctx.darts > 1);
@@ -240,12 +241,12 @@ TEST_CASE("operators: a relocation hopeless under one fold bound is tried again 
   auto hexagon = [](double centre_height) {
     FlatMesh m;
     m.add_vertex(0, 0, centre_height);
-    for (int i = 0; i < 6; ++i) m.add_vertex(std::cos(M_PI * i / 3), std::sin(M_PI * i / 3), 0);
+    for (int i = 0; i < 6; ++i) m.add_vertex(std::cos(kPi * i / 3), std::sin(kPi * i / 3), 0);
     for (int i = 0; i < 6; ++i) m.add_face(0, 1 + i, 1 + (i + 1) % 6);
     return m;
   };
-  const double apothem = std::cos(M_PI / 6);
-  Bench b(hexagon(apothem * std::tan(50 * M_PI / 180)), hexagon(0), 0.0);
+  const double apothem = std::cos(kPi / 6);
+  Bench b(hexagon(apothem * std::tan(50 * kRadiansPerDegree)), hexagon(0), 0.0);
   test::Snapshot before(b.mesh);
   {
     auto ctx = b.context();
@@ -353,7 +354,7 @@ TEST_CASE("operators: injection splits an obtuse triangle with its neighbours", 
   // A regular pentagon fanned from P0: t = (P0, P1, P2) has 108 degrees at
   // P1. Injecting one vertex near the centre makes five acute triangles.
   FlatMesh f;
-  for (int i = 0; i < 5; ++i) f.add_vertex(std::cos(2 * M_PI * i / 5), std::sin(2 * M_PI * i / 5), 0);
+  for (int i = 0; i < 5; ++i) f.add_vertex(std::cos(2 * kPi * i / 5), std::sin(2 * kPi * i / 5), 0);
   f.add_face(0, 1, 2);
   f.add_face(0, 2, 3);
   f.add_face(0, 3, 4);
@@ -1032,7 +1033,7 @@ TEST_CASE("operators: wedge injection splits a triangle with its three vertices 
   FlatMesh f;
   f.add_vertex(0, 0, 0);                                           // 0
   f.add_vertex(1, 0, 0);                                           // 1
-  f.add_vertex(-std::cos(3 * M_PI / 180), std::sin(3 * M_PI / 180), 0);  // 2
+  f.add_vertex(-std::cos(3 * kRadiansPerDegree), std::sin(3 * kRadiansPerDegree), 0);  // 2
   f.add_vertex(1.0, 1.0, 0);                                       // 3
   f.add_vertex(0.0, 1.4, 0);                                       // 4
   f.add_vertex(-1.1, 1.0, 0);                                      // 5

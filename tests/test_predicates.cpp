@@ -15,9 +15,10 @@
 #include "kernels/ball_cover.h"
 #include "kernels/dart_sampler.h"
 #include "kernels/fan_constraints.h"
-#include "kernels/random_stream.h"
 #include "kernels/surface_domain.h"
 #include "kernels/void_region.h"
+#include "mesh/degrees.h"
+#include "mesh/random_stream.h"
 #include "surface/surface_index.h"
 #include "test_support.h"
 
@@ -29,7 +30,7 @@ FlatMesh regular_fan(int n, double radius = 1.0) {
   FlatMesh m;
   m.add_vertex(0, 0, 0);
   for (int i = 0; i < n; ++i) {
-    double a = 2 * M_PI * i / n;
+    double a = 2 * kPi * i / n;
     m.add_vertex(radius * std::cos(a), radius * std::sin(a), 0);
   }
   for (int i = 0; i < n; ++i) m.add_face(0, 1 + i, 1 + (i + 1) % n);
@@ -64,7 +65,7 @@ TEST_CASE("predicates: triangle angles of known triangles", "[predicates]") {
   for (double x : a) CHECK(x == Approx(60.0));
   // Nearly degenerate: atan2 keeps tiny angles accurate.
   triangle_angles({0, 0, 0}, {1, 0, 0}, {0.5, 1e-9, 0}, a);
-  CHECK(a[0] == Approx(std::atan(2e-9) * 180 / M_PI).epsilon(1e-6));
+  CHECK(a[0] == Approx(std::atan(2e-9) * kDegreesPerRadian).epsilon(1e-6));
   CHECK(a[2] == Approx(180.0 - 2 * a[0]));
 }
 
@@ -74,8 +75,8 @@ TEST_CASE("predicates: bad triangle test is exact at the bound", "[predicates]")
   CHECK(is_bad_triangle({0, 0, 0}, {1, 0, 0}, {0.5, 0.49, 0}, cos90));
   CHECK_FALSE(is_bad_triangle({0, 0, 0}, {1, 0, 0}, {0.5, 0.51, 0}, cos90));
   // A general bound: an apex of 84.5 degrees breaks 80, one of 79.6 does not.
-  CHECK(is_bad_triangle({0, 0, 0}, {1, 0, 0}, {0.5, 0.55, 0}, std::cos(80 * M_PI / 180)));
-  CHECK_FALSE(is_bad_triangle({0, 0, 0}, {1, 0, 0}, {0.5, 0.6, 0}, std::cos(80 * M_PI / 180)));
+  CHECK(is_bad_triangle({0, 0, 0}, {1, 0, 0}, {0.5, 0.55, 0}, std::cos(80 * kRadiansPerDegree)));
+  CHECK_FALSE(is_bad_triangle({0, 0, 0}, {1, 0, 0}, {0.5, 0.6, 0}, std::cos(80 * kRadiansPerDegree)));
 }
 
 TEST_CASE("predicates: fan constraints accept the centre of a regular hexagon", "[predicates]") {
@@ -86,7 +87,7 @@ TEST_CASE("predicates: fan constraints accept the centre of a regular hexagon", 
   FanConstraints fan(mesh, region, bounds(90, 30), AcceptMode::Strict);
   const double s = fan.score({0, 0, 0});
   REQUIRE(std::isfinite(s));
-  CHECK(s == Approx(-std::cos(60 * M_PI / 180)));  // the smallest angle created is 60
+  CHECK(s == Approx(-std::cos(60 * kRadiansPerDegree)));  // the smallest angle created is 60
   // Near a ring vertex the apex angles open beyond 90: the diametral spheres exclude it.
   CHECK_FALSE(std::isfinite(fan.score({0.9, 0.05, 0})));
   // A stricter minimum angle rejects the same point.
@@ -123,7 +124,7 @@ TEST_CASE("predicates: excluded sub-triangles are exactly those inside one conve
   FanConstraints fan(mesh, region, bounds(90, 0), AcceptMode::Strict);
   REQUIRE(fan.can_prune());
   // A tiny triangle at the midpoint of ring edge 1-2 lies inside its diametral ball.
-  Vec3 a{1, 0, 0}, b{std::cos(M_PI / 3), std::sin(M_PI / 3), 0};
+  Vec3 a{1, 0, 0}, b{std::cos(kPi / 3), std::sin(kPi / 3), 0};
   Vec3 m = 0.5 * (a + b);
   CHECK(fan.excludes_triangle(m, m + Vec3{0.01, 0, 0}, m + Vec3{0, 0.01, 0}));
   // A triangle around the centre holds acceptable points: never excluded.
@@ -160,7 +161,7 @@ TEST_CASE("predicates: the hopeless-void verdict under a regular star: slabs, fo
   above.points = {{-0.1, -0.1, 2}, {0.1, -0.1, 2}, {0, 0.1, 0}};
   CHECK(fan.may_hold_apex(above));
   // Inside every slab and fold wedge but wholly inside ring edge 1-2's diametral ball.
-  const Vec3 m = 0.5 * (Vec3{1, 0, 0} + Vec3{std::cos(M_PI / 3), std::sin(M_PI / 3), 0});
+  const Vec3 m = 0.5 * (Vec3{1, 0, 0} + Vec3{std::cos(kPi / 3), std::sin(kPi / 3), 0});
   SampleDomain in_ball;
   in_ball.points = {m + Vec3{-0.03, -0.02, 0}, m + Vec3{-0.01, -0.03, 0}, m + Vec3{-0.02, -0.01, 0}};
   CHECK_FALSE(fan.may_hold_apex(in_ball));
@@ -209,7 +210,7 @@ TEST_CASE("predicates: where the verdict rules a domain out, no point of it is a
     FlatMesh flat;
     flat.add_vertex(0.4 * (rng.uniform() - 0.5), 0.4 * (rng.uniform() - 0.5), 0);
     for (int i = 0; i < n; ++i) {
-      const double a = 2 * M_PI * (i + 0.6 * (rng.uniform() - 0.5)) / n, r = 0.5 + rng.uniform();
+      const double a = 2 * kPi * (i + 0.6 * (rng.uniform() - 0.5)) / n, r = 0.5 + rng.uniform();
       flat.add_vertex(r * std::cos(a), r * std::sin(a), 0.2 * (rng.uniform() - 0.5));
     }
     for (int i = 0; i < n; ++i) flat.add_face(0, 1 + i, 1 + (i + 1) % n);

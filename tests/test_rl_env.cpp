@@ -5,7 +5,7 @@
 
 #include "engine/remesher.h"
 #include "generate/implicit_shapes.h"
-#include "kernels/random_stream.h"
+#include "mesh/random_stream.h"
 #include "rl/features.h"
 #include "rl/remesh_env.h"
 

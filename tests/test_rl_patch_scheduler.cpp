@@ -11,6 +11,7 @@
 
 #include "engine/remesher.h"
 #include "generate/implicit_shapes.h"
+#include "mesh/degrees.h"
 #include "mesh/input_error.h"
 #include "rl/patch_features.h"
 #include "rl/patch_schedule.h"
@@ -109,7 +110,7 @@ TEST_CASE("rl: per-patch features of a hand-made configuration") {
   Matrix f = features.compute(mesh, {0});
   REQUIRE(f.rows() == PatchFeatures::kSize);
   REQUIRE(f.cols() == 1);
-  const double obtuse = std::acos((-1.0 + 0.09) / 1.09) * 180.0 / 3.14159265358979323846;  // at C
+  const double obtuse = std::acos((-1.0 + 0.09) / 1.09) * kDegreesPerRadian;  // at C
   CHECK(f(feature("largest_angle"), 0) == Approx((obtuse - 90.0) / 90.0));
   CHECK(f(feature("smallest_angle"), 0) == Approx((180.0 - obtuse) / 2.0 / 60.0));
   CHECK(f(feature("middle_angle"), 0) == Approx((180.0 - obtuse) / 2.0 / 90.0));

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "mesh/degrees.h"
 #include "quality/angles.h"
 #include "quality/mesh_stats.h"
 #include "test_support.h"
@@ -17,10 +18,9 @@ namespace {
 // A grid of n x m quads (two triangles each) on a torus: closed, genus 1.
 FlatMesh torus(int n, int m) {
   FlatMesh t;
-  const double pi = 3.14159265358979323846;
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < m; ++j) {
-      const double u = 2 * pi * i / n, v = 2 * pi * j / m;
+      const double u = 2 * kPi * i / n, v = 2 * kPi * j / m;
       t.add_vertex((2 + std::cos(v)) * std::cos(u), (2 + std::cos(v)) * std::sin(u), std::sin(v));
     }
   auto id = [&](int i, int j) { return ((i + n) % n) * m + (j + m) % m; };
@@ -47,7 +47,7 @@ TEST_CASE("stats: angles of a triangle", "[stats]") {
   // Nearly flat: acos would lose this, atan2 keeps it.
   const auto flat = triangle_angles(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0),
                                     Eigen::Vector3d(0.5, 1e-12, 0));
-  CHECK(flat[0] == Approx(2e-12 * 180 / 3.14159265358979323846).epsilon(1e-6));
+  CHECK(flat[0] == Approx(2e-12 * kDegreesPerRadian).epsilon(1e-6));
   CHECK(corner_angle_deg(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 0),
                          Eigen::Vector3d(1, 0, 0)) == 0);
 }
@@ -123,7 +123,7 @@ TEST_CASE("stats: open cylinder, torus, two components, a fin", "[stats]") {
     FlatMesh m;
     const int n = 6;
     for (int i = 0; i < n; ++i) {
-      const double a = 2 * 3.14159265358979323846 * i / n;
+      const double a = 2 * kPi * i / n;
       m.add_vertex(std::cos(a), std::sin(a), 0);
       m.add_vertex(std::cos(a), std::sin(a), 1);
     }

@@ -11,12 +11,11 @@
 #include <numeric>
 #include <string>
 
+#include "mesh/degrees.h"
 #include "ninety/ninety.h"
 
 namespace ninety {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct P3 {
   double x, y, z;

@@ -9,12 +9,13 @@
 #include <utility>
 
 #include "mesh/sort_distinct.h"
+#include "mesh/vertex_rings.h"
 
 namespace ninety {
 
 namespace {
 
-// Breadth-first rings with a per-thread visit stamp instead of sorting.
+// walk_rings from a triangle with a per-thread visit stamp instead of a search.
 struct RingWalker {
   std::vector<uint32_t> stamp;
   uint32_t generation = 0;
@@ -27,28 +28,15 @@ struct RingWalker {
       std::fill(stamp.begin(), stamp.end(), 0);
       generation = 1;
     }
+    const auto fresh = [this](int32_t u) {
+      if (stamp[u] == generation) return false;
+      stamp[u] = generation;
+      return true;
+    };
     out.clear();
-    for (int k = 0; k < 3; ++k) {
-      const int32_t v = mesh.V[3 * t + k];
-      if (stamp[v] != generation) {
-        stamp[v] = generation;
-        out.push_back(v);
-      }
-    }
-    std::size_t begin = 0;
-    for (int r = 0; r < rings; ++r) {
-      const std::size_t end = out.size();
-      for (std::size_t i = begin; i < end; ++i) {
-        mesh.corners_around(out[i], corners);
-        for (int32_t c : corners)
-          for (int32_t u : {mesh.V[CornerMesh::next(c)], mesh.V[CornerMesh::prev(c)]})
-            if (stamp[u] != generation) {
-              stamp[u] = generation;
-              out.push_back(u);
-            }
-      }
-      begin = end;
-    }
+    for (int k = 0; k < 3; ++k)
+      if (fresh(mesh.V[3 * t + k])) out.push_back(mesh.V[3 * t + k]);
+    walk_rings(mesh, out, rings, RingSteps::Both, corners, fresh);
   }
 };
 

@@ -11,9 +11,9 @@
 #include <tbb/parallel_for.h>
 
 #include "engine/spatial_order.h"
-#include "kernels/random_stream.h"
 #include "kernels/short_edge_collapse.h"
 #include "kernels/wedge_injection.h"
+#include "mesh/random_stream.h"
 #include "mesh/slot_allocator.h"
 #include "mesh/spatial_reorder.h"
 

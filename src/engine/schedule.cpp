@@ -1,7 +1,7 @@
 // The built-in schedules (see schedule.h).
 #include "engine/schedule.h"
 
-#include "kernels/random_stream.h"
+#include "mesh/random_stream.h"
 
 namespace ninety {
 

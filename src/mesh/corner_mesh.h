@@ -13,6 +13,7 @@
 
 #include "mesh/edge_buckets.h"
 #include "mesh/flat_mesh.h"
+#include "mesh/vec3.h"
 
 namespace ninety {
 
@@ -107,5 +108,8 @@ class CornerMesh {
   std::vector<int32_t> free_faces_, free_vertices_;
   int32_t live_faces_ = 0, live_vertices_ = 0;
 };
+
+// Vertex v's position.
+inline Vec3 position(const CornerMesh& mesh, int32_t v) { return {mesh.x[v], mesh.y[v], mesh.z[v]}; }
 
 }  // namespace ninety

@@ -5,16 +5,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mesh/degrees.h"
+
 namespace ninety {
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
 
 double corner_angle_deg(const Eigen::Vector3d& corner, const Eigen::Vector3d& a,
                         const Eigen::Vector3d& b) {
   const Eigen::Vector3d u = a - corner, v = b - corner;
   // atan2(0, 0) is 0, so a collapsed edge gives angle 0 rather than NaN.
-  return std::atan2(u.cross(v).norm(), u.dot(v)) * (180.0 / kPi);
+  return std::atan2(u.cross(v).norm(), u.dot(v)) * kDegreesPerRadian;
 }
 
 std::array<double, 3> triangle_angles(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
@@ -37,6 +36,25 @@ bool is_obtuse(double angle_deg, double max_angle_deg) {
 
 bool is_obtuse(const std::array<double, 3>& angles_deg, double max_angle_deg) {
   return is_obtuse(std::max({angles_deg[0], angles_deg[1], angles_deg[2]}), max_angle_deg);
+}
+
+double cos_degrees(double degrees) { return degrees == 90.0 ? 0.0 : std::cos(degrees * kRadiansPerDegree); }
+
+void triangle_angles(Vec3 a, Vec3 b, Vec3 c, double out[3]) {
+  const Vec3 p[3] = {a, b, c};
+  for (int k = 0; k < 3; ++k) {
+    Vec3 u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
+    out[k] = std::atan2(norm(cross(u, v)), dot(u, v)) / kRadiansPerDegree;
+  }
+}
+
+bool is_bad_triangle(Vec3 a, Vec3 b, Vec3 c, double cos_max) {
+  const Vec3 p[3] = {a, b, c};
+  for (int k = 0; k < 3; ++k) {
+    Vec3 u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
+    if (dot(u, v) < cos_max * std::sqrt(norm2(u) * norm2(v))) return true;
+  }
+  return false;
 }
 
 }  // namespace ninety

@@ -9,6 +9,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
+#include "mesh/degrees.h"
 #include "quality/angles.h"
 #include "quality/mesh_repair.h"
 #include "quality/mesh_stats.h"
@@ -51,7 +52,7 @@ void boundary_turns(const FlatMesh& m, std::vector<int32_t>& vertex, std::vector
     Vec3 p = vertex_of(m, static_cast<int32_t>(v));
     Vec3 a = normalized(p - vertex_of(m, prev[v])), b = normalized(vertex_of(m, next[v]) - p);
     vertex.push_back(static_cast<int32_t>(v));
-    turn_deg.push_back(std::acos(std::clamp(dot(a, b), -1.0, 1.0)) * 180.0 / 3.14159265358979323846);
+    turn_deg.push_back(std::acos(std::clamp(dot(a, b), -1.0, 1.0)) * 180.0 / kPi);
   }
 }
 

@@ -10,12 +10,11 @@
 #include <vector>
 
 #include "generate/rng.h"
+#include "mesh/degrees.h"
 
 namespace ninety::generate {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct Rotation {
   double m[3][3];  // world = m * local

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "generate/rng.h"
+#include "mesh/degrees.h"
 
 namespace ninety::generate {
 
@@ -22,8 +23,6 @@ V3 operator*(double s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
 double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 V3 cross(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 double norm(V3 a) { return std::sqrt(dot(a, a)); }
-
-constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 

@@ -12,12 +12,11 @@
 #include "generate/delaunay_2d.h"
 #include "generate/edge_index.h"
 #include "generate/rng.h"
+#include "mesh/degrees.h"
 
 namespace ninety::generate {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct P2 {
   double x, y;
