@@ -46,7 +46,7 @@ target_link_libraries(ninety_generate PUBLIC ninety_engine)
 target_compile_options(ninety_generate PRIVATE ${NINETY_WARNINGS})
 
 # The policy `--schedule learned` uses, embedded at build time (rl/builtin_policy.h).
-set(NINETY_BUILTIN_POLICY ${CMAKE_CURRENT_SOURCE_DIR}/bench/rl_policies/per-patch-engine-2026-12-14-avg5.json)
+set(NINETY_BUILTIN_POLICY ${CMAKE_CURRENT_SOURCE_DIR}/rl/per-patch-engine-2026-12-14-avg5.json)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/rl/builtin_policy.cpp PROPERTIES
   COMPILE_DEFINITIONS "NINETY_BUILTIN_POLICY=\"${NINETY_BUILTIN_POLICY}\""
   OBJECT_DEPENDS ${NINETY_BUILTIN_POLICY})

@@ -1,6 +1,6 @@
 // The per-patch policy built into the binary, for `--schedule learned`: the
 // average of five trained per-patch policies
-// (bench/rl_policies/per-patch-engine-2026-12-14-avg5.json), read out by
+// (rl/per-patch-engine-2026-12-14-avg5.json), read out by
 // softmax at temperature 0.2, the schedule chosen on the validation set
 // (docs/rl.md). Embedded at build time, so the program needs no file to use it.
 #pragma once

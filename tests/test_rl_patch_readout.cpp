@@ -110,7 +110,7 @@ TEST_CASE("rl: a per-patch policy averaged with itself, saved and loaded, decide
 TEST_CASE("rl: the built-in policy is the committed avg5 file read out at temperature 0.2") {
   // Byte for byte the file CMake embedded, and as a schedule it decides as
   // that file with @softmax=0.2 does (same passes, same positions).
-  const std::string committed = std::string(NINETY_SOURCE_DIR) + "/bench/rl_policies/per-patch-engine-2026-12-14-avg5.json";
+  const std::string committed = std::string(NINETY_SOURCE_DIR) + "/rl/per-patch-engine-2026-12-14-avg5.json";
   std::ifstream in(committed, std::ios::binary);
   REQUIRE(in);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
