@@ -20,30 +20,66 @@ find_package(nlohmann_json REQUIRED)
 
 set(NINETY_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
-# The library: mesh, io, quality, surface index, passes, the kernels, and
-# learned scheduling (rl/: the MDP over the engine, the nets, the learners,
-# policy files; it depends on the engine, never the reverse). rl/ is in the
-# same library because the public API's default schedule ("hybrid") runs
-# the built-in per-patch policy.
-file(GLOB_RECURSE NINETY_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/rl/*.cpp)
-add_library(ninety_engine STATIC ${NINETY_SOURCES})
-target_include_directories(ninety_engine PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+# The library, in layers; each is a static library that links only the
+# layers it may use:
+#   base:    ninety_mesh (src/mesh: the corner mesh, vectors, angle units,
+#            the random stream, the k-ring walk), ninety_surface
+#            (src/surface: the input surface's index; mesh), ninety_io
+#            (src/io: readers and writers; mesh), ninety_quality (src/quality:
+#            angles, statistics, validation, repair, the contract check;
+#            mesh, surface)
+#   kernels: the operators (kernels/; base)
+#   engine:  passes and schedules (src/engine; kernels)
+#   rl:      learned scheduling (rl/: the MDP over the engine, the nets, the
+#            learners, policy files; engine, io, quality)
+#   api:     the public API (src/api, include/ninety; rl), exported as
+#            ninety::ninety. rl is below the API because its default
+#            schedule ("hybrid") runs the built-in per-patch policy.
+# A layer's headers are included as "<dir>/<file>.h" from an include root
+# of its own: a directory in the build tree that holds only a symbolic link
+# named <dir> to the layer's sources. A target sees its own root and those
+# of the layers it links, so an include against the layering (the kernels
+# including engine/remesher.h, say) fails to build. All are built once,
+# position-independent, for the programs and the Python module alike.
+function(ninety_layer target dir)
+  get_filename_component(name ${dir} NAME)
+  set(root ${CMAKE_CURRENT_BINARY_DIR}/layers/${target})
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${dir} ${root}/${name} SYMBOLIC)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  add_library(${target} STATIC ${sources})
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${root}>)
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(${target} PRIVATE ${NINETY_WARNINGS})
+endfunction()
+
+ninety_layer(ninety_mesh src/mesh)
+target_link_libraries(ninety_mesh PUBLIC TBB::tbb)
+ninety_layer(ninety_surface src/surface)
+target_link_libraries(ninety_surface PUBLIC ninety_mesh PRIVATE embree)
+ninety_layer(ninety_io src/io)
+target_link_libraries(ninety_io PUBLIC ninety_mesh)
+ninety_layer(ninety_quality src/quality)
+target_link_libraries(ninety_quality PUBLIC ninety_mesh Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE ninety_surface)
+ninety_layer(ninety_kernels kernels)
+target_link_libraries(ninety_kernels PUBLIC ninety_mesh ninety_surface ninety_quality)
+ninety_layer(ninety_engine src/engine)
+target_link_libraries(ninety_engine PUBLIC ninety_kernels Threads::Threads)
+ninety_layer(ninety_rl rl)
+target_link_libraries(ninety_rl PUBLIC ninety_engine Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE ninety_io ninety_quality)
+ninety_layer(ninety_api src/api)
+target_include_directories(ninety_api PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(ninety_engine PUBLIC embree TBB::tbb Eigen3::Eigen Threads::Threads
-  nlohmann_json::nlohmann_json)
-target_compile_options(ninety_engine PRIVATE ${NINETY_WARNINGS})
+target_link_libraries(ninety_api PUBLIC Eigen3::Eigen PRIVATE ninety_rl ninety_io ninety_quality)
+set(NINETY_LAYERS ninety_mesh ninety_surface ninety_io ninety_quality ninety_kernels ninety_engine ninety_rl
+  ninety_api)
 
 # Mesh generators (marching cubes, planar domains, jittered subdivision):
 # used by `ninety gen`, the tests and the benchmarks.
-file(GLOB NINETY_GEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/generate/*.cpp)
-add_library(ninety_generate STATIC ${NINETY_GEN_SOURCES})
-target_include_directories(ninety_generate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
-target_link_libraries(ninety_generate PUBLIC ninety_engine)
-target_compile_options(ninety_generate PRIVATE ${NINETY_WARNINGS})
+ninety_layer(ninety_generate tools/generate)
+target_link_libraries(ninety_generate PUBLIC ninety_mesh)
 
 # The policy `--schedule learned` uses, embedded at build time (rl/builtin_policy.h).
 set(NINETY_BUILTIN_POLICY ${CMAKE_CURRENT_SOURCE_DIR}/rl/per-patch-engine-2026-12-14-avg5.json)
@@ -54,7 +90,7 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/rl/builtin_policy.cpp PR
 # The command-line program.
 file(GLOB NINETY_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli/*.cpp)
 add_executable(ninety ${NINETY_CLI_SOURCES})
-target_link_libraries(ninety PRIVATE ninety_engine ninety_generate)
+target_link_libraries(ninety PRIVATE ninety_rl ninety_io ninety_quality ninety_generate)
 target_compile_options(ninety PRIVATE ${NINETY_WARNINGS})
 
 if(NINETY_BUILD_TESTS)
@@ -63,7 +99,7 @@ if(NINETY_BUILD_TESTS)
   include(Catch)
   file(GLOB NINETY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
   add_executable(ninety_tests ${NINETY_TEST_SOURCES})
-  target_link_libraries(ninety_tests PRIVATE ninety_engine ninety_generate Catch2::Catch2)
+  target_link_libraries(ninety_tests PRIVATE ${NINETY_LAYERS} ninety_generate Catch2::Catch2)
   target_compile_options(ninety_tests PRIVATE ${NINETY_WARNINGS})
   target_compile_definitions(ninety_tests PRIVATE
     NINETY_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
@@ -76,14 +112,14 @@ if(NINETY_BUILD_BENCH)
   file(GLOB NINETY_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
   if(NINETY_BENCH_SOURCES)
     add_executable(ninety_bench ${NINETY_BENCH_SOURCES})
-    target_link_libraries(ninety_bench PRIVATE ninety_engine ninety_generate)
+    target_link_libraries(ninety_bench PRIVATE ${NINETY_LAYERS} ninety_generate)
     target_compile_options(ninety_bench PRIVATE ${NINETY_WARNINGS})
   endif()
   # Kernel timings on fixed inputs (bench/kernels/): steadier than whole runs.
   file(GLOB NINETY_KERNEL_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/kernels/*.cpp)
   if(NINETY_KERNEL_BENCH_SOURCES)
     add_executable(ninety_kernel_bench ${NINETY_KERNEL_BENCH_SOURCES})
-    target_link_libraries(ninety_kernel_bench PRIVATE ninety_engine ninety_generate)
+    target_link_libraries(ninety_kernel_bench PRIVATE ${NINETY_LAYERS} ninety_generate)
     target_compile_options(ninety_kernel_bench PRIVATE ${NINETY_WARNINGS})
     target_compile_definitions(ninety_kernel_bench PRIVATE NINETY_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   endif()
@@ -92,9 +128,10 @@ endif()
 # ---------------------------------------------------------------------------
 # Public API, install rules, CMake package and Python bindings.
 # The public headers are include/ninety/*.h (standard library only, plus
-# Eigen in ninety/eigen.h); their implementation is src/api/*.cpp, compiled
-# into ninety_engine by its glob. `cmake --install` installs the headers, the
-# library (exported as ninety::ninety), the `ninety` program and
+# Eigen in ninety/eigen.h); their implementation is src/api/*.cpp, the
+# ninety_api layer. `cmake --install` installs the headers, the layers'
+# libraries (ninety_api exported as ninety::ninety, linking the others), the
+# `ninety` program and
 # lib/cmake/ninety/ninetyConfig.cmake, so that a consumer can write
 #   find_package(ninety REQUIRED)
 #   target_link_libraries(app PRIVATE ninety::ninety)
@@ -105,12 +142,12 @@ include(CMakePackageConfigHelpers)
 
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/api/api.cpp APPEND PROPERTY
   COMPILE_DEFINITIONS NINETY_VERSION_STRING="${PROJECT_VERSION}")
-set_target_properties(ninety_engine PROPERTIES EXPORT_NAME ninety)
-add_library(ninety::ninety ALIAS ninety_engine)
+set_target_properties(ninety_api PROPERTIES EXPORT_NAME ninety)
+add_library(ninety::ninety ALIAS ninety_api)
 
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ninety
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
-install(TARGETS ninety_engine EXPORT ninetyTargets
+install(TARGETS ${NINETY_LAYERS} EXPORT ninetyTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -144,20 +181,11 @@ if(NINETY_BUILD_PYTHON)
   endif()
   if(Python_FOUND AND pybind11_FOUND)
     message(STATUS "ninety: building the Python module (pybind11 ${pybind11_VERSION}, ${Python_EXECUTABLE})")
-    # A position-independent copy of the engine for the extension module
-    # (ninety_engine itself stays as it is).
-    add_library(ninety_engine_pic STATIC ${NINETY_SOURCES})
-    set_target_properties(ninety_engine_pic PROPERTIES POSITION_INDEPENDENT_CODE ON)
-    target_include_directories(ninety_engine_pic PUBLIC
-      ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
-    target_link_libraries(ninety_engine_pic PUBLIC embree TBB::tbb Eigen3::Eigen Threads::Threads
-      nlohmann_json::nlohmann_json)
-    target_compile_options(ninety_engine_pic PRIVATE ${NINETY_WARNINGS})
     # NO_EXTRAS: no LTO (its serial-LTRANS note would be the only linker
     # noise of the build) and no strip; hidden visibility set here instead.
     pybind11_add_module(ninety_python NO_EXTRAS ${CMAKE_CURRENT_SOURCE_DIR}/python/bindings.cpp)
     set_target_properties(ninety_python PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-    target_link_libraries(ninety_python PRIVATE ninety_engine_pic)
+    target_link_libraries(ninety_python PRIVATE ninety_api)
     target_compile_options(ninety_python PRIVATE ${NINETY_WARNINGS})
     set(NINETY_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/ninety)
     set_target_properties(ninety_python PROPERTIES OUTPUT_NAME _ninety
