@@ -87,6 +87,8 @@ py::dict report_dict(const ninety::Report& r) {
   d["smoothing_moves"] = r.smoothing_moves;
   d["sliver_collapses"] = r.sliver_collapses;
   d["rigid_flips"] = r.rigid_flips;
+  d["feature_edges"] = r.feature_edges;
+  d["feature_vertices"] = r.feature_vertices;
   d["repairs"] = r.repairs;
   py::dict ops;
   for (const auto& op : r.operators) {
@@ -141,7 +143,7 @@ void call_python(const py::object& callback, bool& python_error, const MakeDict&
 py::tuple remesh(const py::handle& V, const py::handle& F, double max_angle, py::object min_angle, std::uint64_t seed,
                  int max_passes, double time_limit, int threads, int darts, const std::string& schedule,
                  int relax_after, int failures_per_effort, int smoothing_sweeps, double sliver_degrees, bool strict,
-                 py::object progress, py::object within_pass) {
+                 double feature_angle, py::object progress, py::object within_pass) {
   const std::vector<double> v = vertices_from(V, "V");
   const std::vector<std::int32_t> f = faces_from(F, "F");
   ninety::Options options;
@@ -160,6 +162,7 @@ py::tuple remesh(const py::handle& V, const py::handle& F, double max_angle, py:
   options.smoothing_sweeps = smoothing_sweeps;
   options.sliver_degrees = sliver_degrees;
   options.strict = strict;
+  options.feature_angle = feature_angle;
 
   // Python callbacks run with the GIL; a Python error or a signal ends the
   // run at the next safe point and is raised once the engine returned.
@@ -220,7 +223,8 @@ PYBIND11_MODULE(_ninety, m) {
         py::arg("min_angle") = py::none(), py::arg("seed") = 1, py::arg("max_passes") = 100,
         py::arg("time_limit") = 300.0, py::arg("threads") = 0, py::arg("darts") = 12,
         py::arg("schedule") = "hybrid", py::arg("relax_after") = 0,
-        py::arg("failures_per_effort") = 2, py::arg("smoothing_sweeps") = 4, py::arg("sliver_degrees") = 3.0, py::arg("strict") = false, py::arg("progress") = py::none(), py::arg("within_pass") = py::none(),
+        py::arg("failures_per_effort") = 2, py::arg("smoothing_sweeps") = 4, py::arg("sliver_degrees") = 3.0, py::arg("strict") = false,
+        py::arg("feature_angle") = 180.0, py::arg("progress") = py::none(), py::arg("within_pass") = py::none(),
         R"(Make a triangle mesh non-obtuse.
 
 V: (n, 3) float array of positions; F: (m, 3) integer array of 0-based vertex
@@ -241,7 +245,9 @@ attempts that raise one triangle's effort a level (0: off); smoothing_sweeps:
 sweeps of centroid smoothing before the first pass's operator (0: none, nor
 the clean-up before them); sliver_degrees: that clean-up collapses the short
 edge of each triangle next to an obtuse one whose smallest angle is below this
-(0..30, 0: none); strict: refuse any defect instead of repairing it;
+(0..30, 0: none); strict: refuse any defect instead of repairing it; feature_angle: an edge
+whose triangles' normals differ by more than this (0..180 degrees) is a
+feature, kept exactly with its ends (180: none);
 progress: called after every
 operator pass with a dict (operator_pass, operator, obtuse_before,
 obtuse_after, attempts, successes); within_pass: called within every pass

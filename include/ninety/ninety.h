@@ -68,6 +68,10 @@ struct Options {
   // The clean-up before those sweeps collapses the short edge of every triangle
   // next to an obtuse one whose smallest angle is below this, 0..30 degrees (0: none).
   double sliver_degrees = 3.0;
+  // An edge whose two triangles' normals differ by more than this, 0..180
+  // degrees, is a feature: its ends stay and the edge stays in the mesh, so
+  // the creases of a machined part come out exactly. 180: no features.
+  double feature_angle = 180.0;
   // false: meaningful defects (non-manifold vertices and edges, zero-area,
   // duplicate and flipped faces) are repaired by the documented rules
   // (README, "Real meshes") and counted in Report::repairs; true: any
@@ -108,6 +112,8 @@ struct Report {
   std::int64_t smoothing_moves = 0;  // vertices moved by the centroid smoothing, all sweeps
   std::int64_t sliver_collapses = 0;  // short edges of slivers collapsed by the clean-up before it
   std::int64_t rigid_flips = 0;       // rigid vertices given a neighbour by that clean-up
+  std::int64_t feature_edges = 0;     // feature edges of the input (Options::feature_angle), all kept
+  std::int64_t feature_vertices = 0;  // their ends, kept in place
   // What the repair of the input did, by kind ("split_vertices",
   // "non_manifold_edges", "duplicate_faces", ...; all kinds listed, 0 for none).
   std::map<std::string, std::int64_t> repairs;

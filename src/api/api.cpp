@@ -107,6 +107,7 @@ RemeshOptions engine_options(const Options& o) {
   check_range("failures_per_effort", o.failures_per_effort, 0, 1000000);
   check_range("smoothing_sweeps", o.smoothing_sweeps, 0, 1000);
   check_range("sliver_degrees", o.sliver_degrees, 0.0, 30.0);
+  check_range("feature_angle", o.feature_angle, 0.0, 180.0);
   if (o.schedule != "hybrid" && o.schedule != "fixed" && o.schedule != "random" && o.schedule != "learned")
     throw Error("option schedule: unknown schedule '" + o.schedule + "' (use hybrid, fixed, random or learned)");
   RemeshOptions r;
@@ -122,6 +123,7 @@ RemeshOptions engine_options(const Options& o) {
   r.failures_per_effort = o.failures_per_effort;
   r.smoothing_sweeps = o.smoothing_sweeps;
   r.sliver_degrees = o.sliver_degrees;
+  r.feature_angle = o.feature_angle;
   return r;
 }
 
@@ -152,6 +154,8 @@ Report report(const RemeshReport& r) {
   out.smoothing_moves = r.smoothing_moves;
   out.sliver_collapses = r.sliver_collapses;
   out.rigid_flips = r.rigid_flips;
+  out.feature_edges = r.feature_edges;
+  out.feature_vertices = r.feature_vertices;
   return out;
 }
 

@@ -61,6 +61,9 @@ struct RemeshOptions {
   // triangle; see docs/benchmarks.md.
   double sliver_degrees = 3.0;
   double vertex_budget = 0.04;  // ejections stop below (1 - b), injections above (1 + b) times the input's vertices
+  // Edges whose triangles' normals differ by more than this (degrees) are
+  // features, kept exactly (mesh/feature_edges.h); 180 = none.
+  double feature_angle = 180.0;
 };
 
 struct OperatorCounters {
@@ -85,6 +88,8 @@ struct RemeshReport {
   int64_t smoothing_moves = 0;  // vertices moved by the centroid smoothing, all sweeps
   int64_t sliver_collapses = 0;  // short edges collapsed by the clean-up before it
   int64_t rigid_flips = 0;       // rigid vertices given a neighbour by the clean-up
+  int64_t feature_edges = 0;     // of the input, kept (RemeshOptions::feature_angle)
+  int64_t feature_vertices = 0;  // their ends, pinned
 };
 
 }  // namespace ninety

@@ -13,6 +13,7 @@
 #include "engine/spatial_order.h"
 #include "kernels/short_edge_collapse.h"
 #include "kernels/wedge_injection.h"
+#include "mesh/feature_edges.h"
 #include "mesh/random_stream.h"
 #include "mesh/slot_allocator.h"
 #include "mesh/spatial_reorder.h"
@@ -214,6 +215,9 @@ Remesher::Remesher(FlatMesh input, const RemeshOptions& options, const std::vect
     for (std::size_t i = 0; i < pinned.size(); ++i)
       if (pinned[i]) mesh_.pinned[static_cast<std::size_t>(input_order_.vertices[i])] = 1;
   }
+  const FeatureSummary features = pin_feature_vertices(mesh_, options_.feature_angle, mesh_.pinned);
+  report_.feature_edges = features.edges;
+  report_.feature_vertices = features.vertices;
   start_ = std::chrono::steady_clock::now();
   boundary_.init(mesh_, *surface_);
   arena_->execute([&] { report_.in = summarize(mesh_, options_.max_angle); });

@@ -9,7 +9,9 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
+#include "mesh/corner_mesh.h"
 #include "mesh/degrees.h"
+#include "mesh/feature_edges.h"
 #include "quality/angles.h"
 #include "quality/mesh_repair.h"
 #include "quality/mesh_stats.h"
@@ -73,6 +75,18 @@ double sampled_distance(const FlatMesh& from, const SurfaceIndex& to) {
         return worst;
       },
       [](double x, double y) { return std::max(x, y); });
+}
+
+// The largest distance from points along the feature edges (their ends and
+// quarter points) to the surface `to`.
+double feature_distance(const CornerMesh& mesh, const std::vector<std::pair<int32_t, int32_t>>& edges,
+                        const SurfaceIndex& to) {
+  double worst = 0;
+  for (const auto& [a, b] : edges) {
+    const Vec3 pa = position(mesh, a), pb = position(mesh, b);
+    for (double s : {0.0, 0.25, 0.5, 0.75, 1.0}) worst = std::max(worst, to.closest_point(pa + s * (pb - pa)).distance);
+  }
+  return worst;
 }
 
 }  // namespace
@@ -177,12 +191,17 @@ ContractCheck check_contract(const FlatMesh& raw_input, const FlatMesh& output, 
       violate(c, line);
     }
   }
-  c.max_reverse_distance = sampled_distance(input, SurfaceIndex(repaired_output.mesh)) / diag;
+  const SurfaceIndex output_surface(repaired_output.mesh);
+  c.max_reverse_distance = sampled_distance(input, output_surface) / diag;
   if (c.max_reverse_distance > bounds.reverse_distance_tolerance) {
     std::snprintf(line, sizeof line, "a point of the input lies %.3g diagonals from the output (more than %.3g)",
                   c.max_reverse_distance, bounds.reverse_distance_tolerance);
     violate(c, line);
   }
+  const CornerMesh input_corners = CornerMesh::from_flat(input);
+  const auto features = feature_edges(input_corners, bounds.feature_angle);
+  c.feature_edges = static_cast<int64_t>(features.size());
+  c.max_feature_distance = feature_distance(input_corners, features, output_surface) / diag;
   c.vertex_ratio = static_cast<double>(output.num_vertices()) / static_cast<double>(raw_input.num_vertices());
   return c;
 }
@@ -197,6 +216,8 @@ nlohmann::json contract_to_json(const ContractCheck& c) {
           {"max_distance_to_input", c.max_distance},
           {"max_boundary_distance", c.max_boundary_distance},
           {"max_reverse_distance", c.max_reverse_distance},
+          {"feature_edges", c.feature_edges},
+          {"max_feature_distance", c.max_feature_distance},
           {"repairs", repairs_to_json(c.repairs)},
           {"boundary_corners_missing", c.corners_missing},
           {"vertex_ratio", c.vertex_ratio}};

@@ -27,6 +27,11 @@ struct ContractCheck {
   // output surface, relative: how far the output strays; large where part
   // of the surface was dropped.
   double max_reverse_distance = 0;
+  // Of the input's feature lines (ContractBounds::feature_angle; points
+  // along each feature edge) to the output surface, relative: how well the
+  // creases were kept.
+  int64_t feature_edges = 0;
+  double max_feature_distance = 0;
   RepairCounts repairs;  // what the repair of the input did (the engine ran on its result)
   int64_t corners_missing = 0;
   double vertex_ratio = 1;  // output / input vertices
@@ -42,6 +47,7 @@ struct ContractBounds {
   // input. Loose, as sharp features are not kept yet (a coarse mesh's tips
   // are cut by a few hundredths).
   double reverse_distance_tolerance = 0.05;
+  double feature_angle = 60.0;  // degrees: the feature edges measured (mesh/feature_edges.h)
 };
 
 ContractCheck check_contract(const FlatMesh& input, const FlatMesh& output, const ContractBounds& bounds = {});

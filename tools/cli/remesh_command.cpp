@@ -48,7 +48,8 @@ int remesh_command(int argc, char** argv) {
   install_stop_signals();
   Arguments args(argc, argv, 2,
                  {"output", "max-angle", "min-angle", "seed", "max-passes", "time-limit", "report", "threads",
-                  "darts", "schedule", "relax-after", "failures-per-effort", "smoothing-sweeps", "sliver-degrees"},
+                  "darts", "schedule", "relax-after", "failures-per-effort", "smoothing-sweeps", "sliver-degrees",
+                  "feature-angle"},
                  {"quiet", "check", "strict"});
   if (args.positional().size() != 1) throw InputError("remesh needs exactly one input mesh (ninety remesh IN -o OUT)");
   const std::string in = args.positional()[0];
@@ -70,6 +71,7 @@ int remesh_command(int argc, char** argv) {
       static_cast<int>(args.integer("failures-per-effort", opt.failures_per_effort, 0, 1000000));
   opt.smoothing_sweeps = static_cast<int>(args.integer("smoothing-sweeps", opt.smoothing_sweeps, 0, 1000));
   opt.sliver_degrees = args.number("sliver-degrees", opt.sliver_degrees, 0.0, 30.0);
+  opt.feature_angle = args.number("feature-angle", opt.feature_angle, 0.0, 180.0);
   const std::string schedule_name = args.text("schedule", "hybrid");
   // hybrid (the default), fixed, random, learned or a trained policy file
   // (rl/schedule_factory.h); made before any work so a bad name or a

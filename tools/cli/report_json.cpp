@@ -33,6 +33,8 @@ nlohmann::json report_to_json(const RemeshReport& r) {
   j["smoothing_moves"] = r.smoothing_moves;
   j["sliver_collapses"] = r.sliver_collapses;
   j["rigid_flips"] = r.rigid_flips;
+  j["feature_edges"] = r.feature_edges;
+  j["feature_vertices"] = r.feature_vertices;
   nlohmann::json ops;
   for (int i = 0; i < kOperatorCount; ++i)
     ops[operator_name(static_cast<Operator>(i))] = {{"attempts", r.operators[i].attempts},

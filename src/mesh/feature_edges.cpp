@@ -1,0 +1,56 @@
+#include "mesh/feature_edges.h"
+
+#include <cmath>
+
+#include "mesh/degrees.h"
+#include "mesh/vec3.h"
+
+namespace ninety {
+namespace {
+
+Vec3 area_normal(const CornerMesh& m, int32_t t) {
+  const int32_t a = m.V[3 * t], b = m.V[3 * t + 1], c = m.V[3 * t + 2];
+  const Vec3 pa{m.x[a], m.y[a], m.z[a]}, pb{m.x[b], m.y[b], m.z[b]}, pc{m.x[c], m.y[c], m.z[c]};
+  return cross(pb - pa, pc - pa);
+}
+
+}  // namespace
+
+std::vector<std::pair<int32_t, int32_t>> feature_edges(const CornerMesh& mesh, double feature_angle) {
+  std::vector<std::pair<int32_t, int32_t>> edges;
+  if (!(feature_angle < 180.0)) return edges;
+  // n0 . n1 < cos(angle) |n0| |n1|, compared squared with the sign kept, so
+  // no square root per edge.
+  const double c = std::cos(feature_angle * kRadiansPerDegree);
+  const double c2 = c * std::abs(c);
+  for (int32_t corner = 0; corner < static_cast<int32_t>(mesh.V.size()); ++corner) {
+    const int32_t o = mesh.O[corner];
+    if (o < corner || mesh.V[corner] < 0) continue;  // each interior edge once, live faces only
+    const Vec3 n0 = area_normal(mesh, CornerMesh::face_of(corner)), n1 = area_normal(mesh, CornerMesh::face_of(o));
+    const double d = dot(n0, n1);
+    if (d * std::abs(d) < c2 * norm2(n0) * norm2(n1))
+      edges.emplace_back(mesh.V[CornerMesh::next(corner)], mesh.V[CornerMesh::prev(corner)]);
+  }
+  return edges;
+}
+
+FeatureSummary pin_feature_vertices(const CornerMesh& mesh, double feature_angle, std::vector<uint8_t>& pinned) {
+  FeatureSummary found;
+  const auto edges = feature_edges(mesh, feature_angle);
+  found.edges = static_cast<int64_t>(edges.size());
+  if (edges.empty()) return found;
+  if (pinned.empty()) pinned.assign(static_cast<std::size_t>(mesh.vertex_slots()), 0);
+  // Marked 2 until counted, so that an end pinned before counts too.
+  for (const auto& [a, b] : edges) {
+    pinned[static_cast<std::size_t>(a)] |= 2;
+    pinned[static_cast<std::size_t>(b)] |= 2;
+  }
+  for (uint8_t& flag : pinned)
+    if (flag & 2) {
+      ++found.vertices;
+      flag = 1;
+    }
+  return found;
+}
+
+}  // namespace ninety

@@ -1,0 +1,106 @@
+// Feature edges (mesh/feature_edges.h): found by the turn of the normals,
+// their ends pinned, and every one of them an edge of the remeshed output.
+#include <catch2/catch.hpp>
+
+#include <set>
+#include <tuple>
+
+#include "engine/remesher.h"
+#include "engine/schedule.h"
+#include "generate/jitter.h"
+#include "generate/subdivide.h"
+#include "mesh/corner_mesh.h"
+#include "mesh/feature_edges.h"
+#include "quality/contract_check.h"
+#include "test_support.h"
+
+using namespace ninety;
+
+namespace {
+
+using Point = std::tuple<double, double, double>;
+using Segment = std::pair<Point, Point>;
+
+Point point_of(const FlatMesh& m, int32_t v) { return {m.x[v], m.y[v], m.z[v]}; }
+Segment segment(Point a, Point b) { return a < b ? Segment{a, b} : Segment{b, a}; }
+
+// Every edge of a mesh, as the segment between its ends' positions.
+std::set<Segment> edges_of(const FlatMesh& m) {
+  std::set<Segment> edges;
+  for (std::size_t f = 0; f < m.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k)
+      edges.insert(segment(point_of(m, m.faces[3 * f + k]), point_of(m, m.faces[3 * f + (k + 1) % 3])));
+  return edges;
+}
+
+// A scan-like box: the unit cube subdivided, its vertices jittered, so that
+// it has obtuse triangles along its twelve creases.
+FlatMesh jittered_box() {
+  FlatMesh box = generate::subdivide_midpoint(test::unit_cube(), 4);
+  generate::jitter_vertices(box, 0.3, 7);
+  return box;
+}
+
+}  // namespace
+
+TEST_CASE("feature edges: the twelve creases of a cube at 60 degrees, none at 180 or above the turn") {
+  const CornerMesh cube = CornerMesh::from_flat(test::unit_cube());
+  CHECK(feature_edges(cube, 60.0).size() == 12);
+  CHECK(feature_edges(cube, 89.0).size() == 12);
+  CHECK(feature_edges(cube, 91.0).empty());
+  CHECK(feature_edges(cube, 180.0).empty());
+}
+
+TEST_CASE("feature edges: their ends are pinned, each counted once, pins made before are kept") {
+  const CornerMesh cube = CornerMesh::from_flat(test::unit_cube());
+  std::vector<uint8_t> pinned;
+  const FeatureSummary found = pin_feature_vertices(cube, 60.0, pinned);
+  CHECK(found.edges == 12);
+  CHECK(found.vertices == 8);
+  REQUIRE(pinned.size() == 8);
+  for (uint8_t p : pinned) CHECK(p == 1);
+
+  std::vector<uint8_t> none;
+  CHECK(pin_feature_vertices(cube, 180.0, none).edges == 0);
+  CHECK(none.empty());
+}
+
+TEST_CASE("remesh with features: every input feature edge is an edge of the output, the lines exact") {
+  const FlatMesh input = jittered_box();
+  const CornerMesh corners = CornerMesh::from_flat(input);
+  const auto features = feature_edges(corners, 60.0);
+  REQUIRE(features.size() >= 12 * 16);  // each crease cut into 16 by the subdivision
+
+  RemeshOptions options;
+  options.quiet = true;
+  options.feature_angle = 60.0;
+  Remesher remesher(input, options);
+  FixedSchedule schedule;
+  const RemeshReport report = remesher.run(schedule);
+  CHECK(report.feature_edges == static_cast<int64_t>(features.size()));
+  CHECK(report.in.obtuse > 0);
+  const FlatMesh output = remesher.result();
+
+  const std::set<Segment> out_edges = edges_of(output);
+  for (const auto& [a, b] : features) {
+    INFO("feature edge " << a << "-" << b);
+    CHECK(out_edges.count(segment(point_of(input, a), point_of(input, b))) == 1);
+  }
+  const ContractCheck check = check_contract(input, output);
+  CHECK(check.feature_edges == static_cast<int64_t>(features.size()));
+  CHECK(check.max_feature_distance < 1e-12);
+  INFO(report.in.obtuse << " obtuse -> " << report.out.obtuse);
+  CHECK(report.out.obtuse < report.in.obtuse / 20);
+}
+
+TEST_CASE("remesh without features (the default): nothing pinned, no feature reported") {
+  const FlatMesh input = jittered_box();
+  RemeshOptions options;
+  options.quiet = true;
+  Remesher remesher(input, options);
+  FixedSchedule schedule;
+  const RemeshReport report = remesher.run(schedule);
+  CHECK(report.feature_edges == 0);
+  CHECK(report.feature_vertices == 0);
+  CHECK(remesher.mesh().pinned.empty());
+}
