@@ -17,6 +17,7 @@ find_package(TBB REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
 
 set(NINETY_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
@@ -54,7 +55,8 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/rl/builtin_policy.cpp PR
 # The command-line program.
 file(GLOB NINETY_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli/*.cpp)
 add_executable(ninety ${NINETY_CLI_SOURCES})
-target_link_libraries(ninety PRIVATE ninety_engine ninety_generate)
+target_link_libraries(ninety PRIVATE ninety_engine ninety_generate CLI11::CLI11)
+target_compile_definitions(ninety PRIVATE NINETY_VERSION_STRING="${PROJECT_VERSION}")
 target_compile_options(ninety PRIVATE ${NINETY_WARNINGS})
 
 if(NINETY_BUILD_TESTS)

@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/install_missing.sh cmake g++ make libembree-dev libtbb-dev libeigen3-dev nlohmann-json3-dev \
-  catch2 libxtensor-dev libxsimd-dev pybind11-dev python3-dev python3-numpy
+  catch2 libcli11-dev libxtensor-dev libxsimd-dev pybind11-dev python3-dev python3-numpy
 
 # The Python module and its test want Debian's python3 (it has numpy), not
 # whatever python3 comes first on PATH.

@@ -28,6 +28,8 @@
 #include <system_error>
 #include <vector>
 
+#include "ninety/ninety.h"
+
 #ifndef NINETY_CLI_PATH
 #error "NINETY_CLI_PATH must name the ninety program"
 #endif
@@ -628,6 +630,73 @@ TEST_CASE("cli: bad option value", "[cli]") {
   SECTION("--schedule sideways") {
     expect_refused(box, "remesh in.obj -o out.obj --schedule sideways --quiet", {"--schedule", "sideways"});
   }
+}
+
+TEST_CASE("cli: an out-of-range option value is refused with its range", "[cli]") {
+  Sandbox box;
+  box.write("in.obj", kOctahedronObj);
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"remesh in.obj -o out.obj --max-angle 200", {"option --max-angle", "200", "is outside [60"}},
+      {"remesh in.obj -o out.obj --threads 5000", {"option --threads", "5000", "outside [0, 4096]"}},
+      {"remesh in.obj -o out.obj --max-passes 0", {"option --max-passes", "outside [1, 1000000]"}},
+      {"stats in.obj --max-angle 200", {"option --max-angle", "200", "outside [1"}},
+      {"check in.obj in.obj --min-angle 61", {"option --min-angle", "61", "outside [0"}},
+      {"gen sphere --size 4 -o out.obj", {"option --size", "outside [8, 400000000]"}},
+      {"eval --meshes in.obj --seeds 0", {"option --seeds", "outside [1, 100000]"}},
+      {"train --meshes in.obj -o p.json --lambda 2", {"option --lambda", "outside [0"}},
+  };
+  for (const auto& [args, says] : cases) expect_refused(box, args, says);
+  // Given twice, an option takes the last value.
+  CHECK(run(box, "stats in.obj --max-angle 500 --max-angle 90").code == 0);
+}
+
+// --help on each command: exit 0, the command's options on stdout, nothing
+// on stderr and nothing written, whatever else is on the command line.
+TEST_CASE("cli: --help lists each command's options", "[cli]") {
+  Sandbox box;
+  box.write("in.obj", kOctahedronObj);
+  const std::map<std::string, std::vector<std::string>> options = {
+      {"remesh",
+       {"Usage: ninety remesh IN -o OUT", "-o,--output OUT", "--max-angle DEG", "60..179, default 90",
+        "--min-angle DEG|auto", "--seed", "--max-passes", "--time-limit", "--report", "--threads", "--darts",
+        "--schedule", "--relax-after", "--failures-per-effort", "--smoothing-sweeps", "--sliver-degrees", "--check",
+        "--strict", "--quiet", "--help"}},
+      {"stats", {"Usage: ninety stats IN", "--json", "--max-angle DEG", "1..180, default 90"}},
+      {"check", {"Usage: ninety check IN OUT", "--json", "--max-angle", "--min-angle DEG|auto"}},
+      {"gen", {"Usage: ninety gen KIND", "--size N", "8..400000000, default 100000", "--seed", "--jitter",
+               "--input", "--holes", "--hole-faces", "-o,--output"}},
+      {"train", {"Usage: ninety train", "--algo", "--meshes", "-o,--output", "--steps", "--runs", "--seed",
+                 "--batch", "--lr", "--lambda", "--gamma", "--epsilon", "--temperature", "--budget-per-vertex",
+                 "--min-budget", "--max-budget", "--bin", "--time-limit", "--threads", "--cost", "--balance-cost",
+                 "--curves", "--plot", "--quiet"}},
+      {"eval", {"Usage: ninety eval", "--schedules", "--meshes", "--seeds", "--json FILE", "--budget-per-vertex",
+                "--min-budget", "--max-budget", "--time-limit", "--threads"}},
+      {"average", {"Usage: ninety average POLICY.json", "-o,--output"}},
+  };
+  for (const auto& [command, says] : options)
+    for (const std::string& args : {command + " --help", command + " in.obj -o out.obj --help", command + " -h"}) {
+      const auto before = snapshot(box);
+      const Result r = run(box, args);
+      INFO("ninety " << args);
+      INFO("stdout: " << r.out);
+      INFO("stderr: " << r.err);
+      CHECK(r.code == 0);
+      CHECK(r.err.empty());
+      for (const std::string& s : says) CHECK_THAT(r.out, Catch::Contains(s));
+      CHECK(snapshot(box) == before);
+    }
+  const Result all = run(box, "--help");
+  CHECK(all.code == 0);
+  for (const char* command : {"remesh", "stats", "check", "gen", "train", "eval", "average", "COMMAND --help"})
+    CHECK_THAT(all.out, Catch::Contains(command));
+}
+
+TEST_CASE("cli: --version prints the project's version", "[cli]") {
+  Sandbox box;
+  const Result r = run(box, "--version");
+  CHECK(r.code == 0);
+  CHECK(r.out == "ninety " + ninety::version() + "\n");
+  CHECK(r.err.empty());
 }
 
 TEST_CASE("cli: missing -o", "[cli]") {

@@ -17,8 +17,12 @@
 namespace ninety::cli {
 
 int average_command(int argc, char** argv) {
-  Arguments args(argc, argv, 2, {"output"}, {});
-  const std::string output = args.text("output", "");
+  std::string output;
+  Arguments args("average", "One policy from several of the same kind: its nets output the mean of theirs.",
+                 "POLICY.json POLICY.json... -o OUT.json");
+  args.positional("POLICY.json", "the policies (two or more)", true);
+  args.text("-o,--output", output, "OUT.json", "the averaged policy");
+  if (!args.parse(argc, argv)) return 0;
   if (output.empty()) throw InputError("average needs an output policy file: -o OUT.json");
   const std::vector<std::string>& inputs = args.positional();
   if (inputs.size() < 2) throw InputError("average needs at least two policy files");

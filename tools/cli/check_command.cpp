@@ -11,15 +11,22 @@
 namespace ninety::cli {
 
 int check_command(int argc, char** argv) {
-  Arguments args(argc, argv, 2, {"max-angle", "min-angle"}, {"json"});
-  if (args.positional().size() != 2) throw InputError("check needs the input and the output mesh (ninety check IN OUT)");
   ContractBounds bounds;
-  bounds.max_angle = args.number("max-angle", 90.0, 1.0, 180.0);
-  const std::string min_text = args.text("min-angle", "auto");
-  bounds.min_angle = min_text == "auto" ? -1.0 : args.number("min-angle", 0.0, 0.0, 60.0);
+  bounds.max_angle = 90.0;
+  bool json = false;
+  Arguments args("check", "Verifies the quality contract of OUT against IN: exit 0 when it holds, 1 when not.",
+                 "IN OUT [OPTIONS]");
+  args.positional("IN", "the input mesh");
+  args.positional("OUT", "the remeshed mesh");
+  args.number("--max-angle", bounds.max_angle, 1.0, 180.0, "DEG", "the largest angle allowed");
+  args.number_or_auto("--min-angle", bounds.min_angle, 0.0, 60.0,
+                      "the smallest angle allowed; auto: the input's smallest");
+  args.flag("--json", json, "print JSON instead of text");
+  if (!args.parse(argc, argv)) return 0;
+  if (args.positional().size() != 2) throw InputError("check needs the input and the output mesh (ninety check IN OUT)");
   const FlatMesh input = read_mesh(args.positional()[0]), output = read_mesh(args.positional()[1]);
   const ContractCheck c = check_contract(input, output, bounds);
-  if (args.has("json")) {
+  if (json) {
     std::printf("%s\n", contract_to_json(c).dump(2).c_str());
   } else {
     std::printf("%s: %s (angles %.12g .. %.12g, distance %.3g diagonals, vertices x%.4f)\n",

@@ -15,15 +15,27 @@
 namespace ninety::cli {
 
 int eval_command(int argc, char** argv) {
-  Arguments args(argc, argv, 2,
-                 {"schedules", "meshes", "seeds", "json", "budget-per-vertex", "min-budget", "max-budget",
-                  "time-limit", "threads"},
-                 {});
+  std::string mesh_spec, list = "fixed,random", json_path;
+  int seeds = 3;
+  rl::EnvOptions limits;
+  limits.remesh.time_limit = 60.0;
+  // One engine thread by default, so the seconds compare schedules, not load.
+  limits.remesh.threads = 1;
+  Arguments args("eval", "Runs every schedule on every (mesh, seed) and prints a comparison table.",
+                 "--schedules S,S... --meshes DIR|FILES [OPTIONS]");
+  args.text("--schedules", list, "S,S...", "the schedules: fixed, random, hybrid, learned or POLICY.json files");
+  args.text("--meshes", mesh_spec, "DIR|FILES", "a directory of meshes or comma-separated files");
+  args.integer("--seeds", seeds, 1, 100000, "seeds per mesh");
+  args.text("--json", json_path, "FILE", "write the JSON there instead of to stdout");
+  args.number("--budget-per-vertex", limits.budget_per_vertex, 1e-6, 1e3, "B", "the pass budget per vertex");
+  args.integer("--min-budget", limits.min_budget, 1, 1000000, "the smallest pass budget");
+  args.integer("--max-budget", limits.max_budget, 1, 1000000, "the largest pass budget");
+  args.number("--time-limit", limits.remesh.time_limit, 0.0, 1e9, "SEC", "seconds per run");
+  args.integer("--threads", limits.remesh.threads, 0, 4096, "engine threads; 0: all cores");
+  if (!args.parse(argc, argv)) return 0;
   if (!args.positional().empty()) throw InputError("eval takes no positional argument: use --meshes DIR|FILES");
-  const std::string mesh_spec = args.text("meshes", "");
   if (mesh_spec.empty()) throw InputError("eval needs --meshes DIR|FILE[,FILE...]");
   std::vector<std::string> schedules;
-  const std::string list = args.text("schedules", "fixed,random");
   for (std::size_t begin = 0; begin <= list.size();) {
     std::size_t end = list.find(',', begin);
     if (end == std::string::npos) end = list.size();
@@ -31,16 +43,7 @@ int eval_command(int argc, char** argv) {
     begin = end + 1;
   }
   if (schedules.empty()) throw InputError("option --schedules: no schedule given");
-  const int seeds = static_cast<int>(args.integer("seeds", 3, 1, 100000));
-  rl::EnvOptions limits;
-  limits.budget_per_vertex = args.number("budget-per-vertex", limits.budget_per_vertex, 1e-6, 1e3);
-  limits.min_budget = static_cast<int>(args.integer("min-budget", limits.min_budget, 1, 1000000));
-  limits.max_budget = static_cast<int>(args.integer("max-budget", limits.max_budget, 1, 1000000));
-  limits.remesh.time_limit = args.number("time-limit", 60.0, 0.0, 1e9);
   limits.remesh.quiet = true;
-  // One engine thread by default, so the seconds compare schedules, not load.
-  limits.remesh.threads = static_cast<int>(args.integer("threads", 1, 0, 4096));
-  const std::string json_path = args.text("json", "");
 
   const auto meshes = rl::load_meshes(rl::mesh_files(mesh_spec));
   const rl::EvalResult result = rl::evaluate(schedules, meshes, seeds, limits);

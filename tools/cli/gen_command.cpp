@@ -22,12 +22,11 @@ namespace ninety::cli {
 
 namespace {
 
-FlatMesh generate_kind(const std::string& kind, std::size_t size, uint64_t seed, const Arguments& args) {
+FlatMesh generate_kind(const std::string& kind, std::size_t size, uint64_t seed, const std::string& in) {
   const double target = static_cast<double>(size);
   if (auto shape = generate::shape_from_name(kind == "gyroid" ? "gyroid_ball" : kind))
     return generate::shape_by_triangle_count(*shape, size, seed);
   if (kind == "subdivide") {
-    const std::string in = args.text("input", "");
     if (in.empty()) throw InputError("gen subdivide needs --input MESH");
     std::vector<int32_t> face_lines;
     FlatMesh mesh = read_mesh(in, &face_lines);
@@ -52,17 +51,25 @@ FlatMesh generate_kind(const std::string& kind, std::size_t size, uint64_t seed,
 }  // namespace
 
 int gen_command(int argc, char** argv) {
-  Arguments args(argc, argv, 2, {"output", "size", "seed", "jitter", "input", "holes", "hole-faces"}, {});
+  std::string out, in;
+  int64_t size = 100000;
+  uint64_t seed = 1;
+  double jitter = 0.0;
+  int holes = 0, hole_faces = 40;
+  Arguments args("gen", "Generated meshes for tests and benchmarks.", "KIND --size N -o OUT [OPTIONS]");
+  args.positional("KIND", "sphere, torus, blobs, gyroid, subdivide, planar-holes, hemisphere or cylinder");
+  args.text("-o,--output", out, "OUT", "the mesh written (.obj, .ply, .off or .stl)");
+  args.integer("--size", size, 8, 400000000, "about this many triangles");
+  args.unsigned_integer("--seed", seed, "the seed of the random choices");
+  args.number("--jitter", jitter, 0.0, 0.45, "A", "move the vertices at random by up to this");
+  args.text("--input", in, "MESH", "the mesh that subdivide subdivides");
+  args.integer("--holes", holes, 0, 10000000, "punch this many holes");
+  args.integer("--hole-faces", hole_faces, 1, 10000000, "faces per hole at most");
+  if (!args.parse(argc, argv)) return 0;
   if (args.positional().size() != 1) throw InputError("gen needs a kind (ninety gen KIND --size N -o OUT)");
-  const std::string out = args.text("output", "");
   if (out.empty()) throw InputError("gen needs an output file: -o OUT");
-  const auto size = static_cast<std::size_t>(args.integer("size", 100000, 8, 400000000));
-  const uint64_t seed = args.unsigned_integer("seed", 1);
-  const double jitter = args.number("jitter", 0.0, 0.0, 0.45);
-  const int holes = static_cast<int>(args.integer("holes", 0, 0, 10000000));
-  const int hole_faces = static_cast<int>(args.integer("hole-faces", 40, 1, 10000000));
-  if (args.has("input")) check_output_differs_from_input(args.text("input", ""), out);
-  FlatMesh mesh = generate_kind(args.positional()[0], size, seed, args);
+  if (args.given("--input")) check_output_differs_from_input(in, out);
+  FlatMesh mesh = generate_kind(args.positional()[0], static_cast<std::size_t>(size), seed, in);
   if (jitter > 0) generate::jitter_vertices(mesh, jitter, seed);
   // Then an open scan's holes, on any kind.
   if (holes > 0) generate::punch_holes(mesh, holes, hole_faces, seed);

@@ -1,5 +1,7 @@
 // ninety: the command-line program. `ninety remesh`, `ninety stats`,
-// `ninety gen`; exit 0 on success, 2 on bad input, 1 on an internal error.
+// `ninety gen`...; exit 0 on success, 2 on bad input, 1 on an internal error.
+// Each command parses its own options (arguments.h); `ninety COMMAND --help`
+// lists them.
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -9,24 +11,26 @@
 #include "commands.h"
 #include "mesh/input_error.h"
 
+#ifndef NINETY_VERSION_STRING
+#error "NINETY_VERSION_STRING must be the project's version (CMakeLists.txt)"
+#endif
+
 namespace {
 
 void usage(std::FILE* to) {
   std::fputs(
-      "usage: ninety COMMAND ...\n"
-      "  remesh IN -o OUT [--max-angle DEG] [--min-angle DEG|auto] [--seed S] [--max-passes N]\n"
-      "         [--time-limit SEC] [--report FILE.json] [--threads N] [--darts N] [--schedule S]\n"
-      "         [--relax-after N] [--failures-per-effort N] [--smoothing-sweeps N]\n"
-      "         [--sliver-degrees DEG] [--check] [--quiet]\n"
-      "  stats IN [--json] [--max-angle DEG]\n"
-      "  check IN OUT [--max-angle DEG] [--min-angle DEG|auto] [--json]\n"
-      "  gen KIND --size N -o OUT [--seed S] [--jitter A] [--input MESH]\n"
-      "      KIND: sphere, torus, blobs, gyroid, subdivide, planar-holes, hemisphere, cylinder\n"
-      "  train --algo NAME[,NAME...]|all --meshes DIR|FILES -o POLICY.json [--steps N] [--runs R] [--seed S]\n"
-      "        [--batch B] [--lr A] [--lambda L] [--epsilon E] [--curves CSV] [--plot SVG]\n"
-      "  eval --schedules fixed,random,POLICY.json... --meshes DIR|FILES [--seeds K] [--json FILE]\n"
-      "  average POLICY.json POLICY.json... -o OUT.json   (one policy: the mean of the nets' outputs)\n"
-      "  (remesh --schedule hybrid|fixed|random|learned|POLICY.json picks the operator order; hybrid is the default)\n",
+      "usage: ninety COMMAND [OPTIONS]; ninety COMMAND --help lists its options, ninety --version the version\n"
+      "  remesh IN -o OUT                  make IN non-obtuse, write OUT\n"
+      "  stats IN                          counts, angles, histogram and topology of a mesh\n"
+      "  check IN OUT                      verify the quality contract of OUT against IN\n"
+      "  gen KIND --size N -o OUT          generated meshes: sphere, torus, blobs, gyroid, subdivide,\n"
+      "                                    planar-holes, hemisphere, cylinder\n"
+      "  train --algo NAME[,NAME...]|all --meshes DIR|FILES -o POLICY.json\n"
+      "                                    learn an operator schedule\n"
+      "  eval --schedules S,S... --meshes DIR|FILES\n"
+      "                                    compare schedules: fixed, random, hybrid, learned, POLICY.json\n"
+      "  average POLICY.json POLICY.json... -o OUT.json\n"
+      "                                    one policy: the mean of the nets' outputs\n",
       to);
 }
 
@@ -36,6 +40,10 @@ int main(int argc, char** argv) {
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     usage(argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;
+  }
+  if (!std::strcmp(argv[1], "--version")) {
+    std::printf("ninety %s\n", NINETY_VERSION_STRING);
+    return 0;
   }
   const std::string command = argv[1];
   try {

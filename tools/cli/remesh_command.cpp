@@ -46,31 +46,41 @@ int remesh_command(int argc, char** argv) {
   // SIGINT/SIGTERM end the run at the next safe point (between operators);
   // the mesh so far is written, which keeps the contract like any other.
   install_stop_signals();
-  Arguments args(argc, argv, 2,
-                 {"output", "max-angle", "min-angle", "seed", "max-passes", "time-limit", "report", "threads",
-                  "darts", "schedule", "relax-after", "failures-per-effort", "smoothing-sweeps", "sliver-degrees"},
-                 {"quiet", "check", "strict"});
+  RemeshOptions opt;
+  opt.max_angle = 90.0;
+  opt.seed = 1;
+  opt.threads = 0;
+  std::string out, report_path, schedule_name = "hybrid";
+  bool check = false, strict = false;
+  Arguments args("remesh", "Makes a triangle mesh non-obtuse: every angle at most --max-angle, the others kept.",
+                 "IN -o OUT [OPTIONS]");
+  args.positional("IN", "the input mesh (.obj, .ply, .off or .stl)");
+  args.text("-o,--output", out, "OUT", "the output mesh (.obj, .ply, .off or .stl)");
+  args.number("--max-angle", opt.max_angle, 60.0, 179.0, "DEG", "every angle at most this");
+  args.number_or_auto("--min-angle", opt.min_angle, 0.0, 59.0,
+                      "new angles at least this; auto: the input's own minimum angle");
+  args.unsigned_integer("--seed", opt.seed, "the random seed; the same input, options and seed give the same output");
+  args.integer("--max-passes", opt.max_passes, 1, 1000000, "rounds of the schedule, each the five operator passes");
+  args.number("--time-limit", opt.time_limit, 0.0, 1e9, "SEC", "the wall-clock limit; the best mesh so far is written");
+  args.text("--report", report_path, "FILE.json", "the run's report as JSON");
+  args.integer("--threads", opt.threads, 0, 4096, "worker threads, 0: all cores; the output does not depend on it");
+  args.integer("--darts", opt.sampler.darts, 1, 100000, "darts per refinement level of the sampler");
+  args.text("--schedule", schedule_name, "S", "the operator order: hybrid, fixed, random, learned, patch-random or POLICY.json");
+  args.integer("--relax-after", opt.stuck_rounds_before_relaxing, 0, 1000,
+               "fruitless rounds before the partial-improvement mode is tried");
+  args.integer("--failures-per-effort", opt.failures_per_effort, 0, 1000000,
+               "a triangle failed this often gets one more effort level; 0: never");
+  args.integer("--smoothing-sweeps", opt.smoothing_sweeps, 0, 1000, "centroid-smoothing sweeps before the first pass; 0: none, nor the clean-up");
+  args.number("--sliver-degrees", opt.sliver_degrees, 0.0, 30.0, "DEG",
+              "the clean-up collapses slivers next to obtuse triangles below this angle; 0: none");
+  args.flag("--check", check, "verify the whole contract after every pass; stop with an error on a breach");
+  args.flag("--strict", strict, "refuse any defect of the input instead of repairing it");
+  args.flag("--quiet", opt.quiet, "no progress lines on stderr");
+  if (!args.parse(argc, argv)) return 0;
   if (args.positional().size() != 1) throw InputError("remesh needs exactly one input mesh (ninety remesh IN -o OUT)");
   const std::string in = args.positional()[0];
-  const std::string out = args.text("output", "");
   if (out.empty()) throw InputError("remesh needs an output file: -o OUT");
 
-  RemeshOptions opt;
-  opt.max_angle = args.number("max-angle", 90.0, 60.0, 179.0);
-  const std::string min_text = args.text("min-angle", "auto");
-  opt.min_angle = min_text == "auto" ? -1.0 : args.number("min-angle", 0.0, 0.0, 59.0);
-  opt.seed = args.unsigned_integer("seed", 1);
-  opt.max_passes = static_cast<int>(args.integer("max-passes", opt.max_passes, 1, 1000000));
-  opt.time_limit = args.number("time-limit", opt.time_limit, 0.0, 1e9);
-  opt.threads = static_cast<int>(args.integer("threads", 0, 0, 4096));
-  opt.sampler.darts = static_cast<int>(args.integer("darts", opt.sampler.darts, 1, 100000));
-  opt.quiet = args.has("quiet");
-  opt.stuck_rounds_before_relaxing = static_cast<int>(args.integer("relax-after", opt.stuck_rounds_before_relaxing, 0, 1000));
-  opt.failures_per_effort =
-      static_cast<int>(args.integer("failures-per-effort", opt.failures_per_effort, 0, 1000000));
-  opt.smoothing_sweeps = static_cast<int>(args.integer("smoothing-sweeps", opt.smoothing_sweeps, 0, 1000));
-  opt.sliver_degrees = args.number("sliver-degrees", opt.sliver_degrees, 0.0, 30.0);
-  const std::string schedule_name = args.text("schedule", "hybrid");
   // hybrid (the default), fixed, random, learned or a trained policy file
   // (rl/schedule_factory.h); made before any work so a bad name or a
   // corrupt policy fails at once.
@@ -80,7 +90,6 @@ int remesh_command(int argc, char** argv) {
   } catch (const InputError& e) {
     throw InputError(std::string("option --schedule: ") + e.what());
   }
-  const std::string report_path = args.text("report", "");
 
   check_output_differs_from_input(in, out);
   if (!report_path.empty()) check_output_differs_from_input(in, report_path);
@@ -95,7 +104,7 @@ int remesh_command(int argc, char** argv) {
   FlatMesh input = read_mesh(in, &face_lines);
   // --strict refuses every defect, naming the first; by default meaningful
   // ones are repaired (quality/mesh_repair.h) and said.
-  if (args.has("strict")) validate_mesh(input, in, &face_lines);
+  if (strict) validate_mesh(input, in, &face_lines);
   RepairedMesh repaired = repair_mesh(std::move(input), in, &face_lines);
   face_lines = {};
   if (!opt.quiet && (repaired.counts.any() || repaired.counts.unreferenced_vertices > 0))
@@ -138,7 +147,7 @@ int remesh_command(int argc, char** argv) {
                  static_cast<long long>(p.waiting), seconds_since(started));
   };
   std::unique_ptr<PassChecker> checker;
-  if (args.has("check")) checker = std::make_unique<PassChecker>(remesher);
+  if (check) checker = std::make_unique<PassChecker>(remesher);
   remesher.on_pass = [&](const PassResult& pass, const ScheduleState& state) {
     if (checker) {
       const std::string broken = checker->check(remesher);

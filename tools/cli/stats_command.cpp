@@ -12,10 +12,15 @@
 namespace ninety::cli {
 
 int stats_command(int argc, char** argv) {
-  Arguments args(argc, argv, 2, {"max-angle"}, {"json"});
+  double max_angle = 90.0;
+  bool json = false;
+  Arguments args("stats", "Counts, angles, a histogram and the topology of a mesh.", "IN [OPTIONS]");
+  args.positional("IN", "the mesh (.obj, .ply, .off or .stl)");
+  args.number("--max-angle", max_angle, 1.0, 180.0, "DEG", "count the angles above this as obtuse");
+  args.flag("--json", json, "print JSON instead of text");
+  if (!args.parse(argc, argv)) return 0;
   if (args.positional().size() != 1) throw InputError("stats needs exactly one input mesh (ninety stats IN)");
   const std::string in = args.positional()[0];
-  const double max_angle = args.number("max-angle", 90.0, 1.0, 180.0);
   const FlatMesh mesh = read_mesh(in);
   MeshStats stats = compute_stats(mesh, max_angle);
   // What remesh would repair; nothing for a mesh it would refuse (NaN
@@ -25,7 +30,7 @@ int stats_command(int argc, char** argv) {
     repairs = repair_mesh(mesh, in).counts;
   } catch (const InputError&) {
   }
-  if (args.has("json")) {
+  if (json) {
     nlohmann::json j = stats_to_json(stats);
     j["file"] = in;
     if (repairs) j["repairs"] = repairs_to_json(*repairs);

@@ -113,53 +113,70 @@ int train_per_patch_command(const rl::PatchTrainOptions& opt,
 }  // namespace
 
 int train_command(int argc, char** argv) {
-  Arguments args(argc, argv, 2,
-                 {"algo", "meshes", "steps", "runs", "seed", "output", "curves", "plot", "batch", "lr", "lambda",
-                  "gamma", "epsilon", "temperature", "budget-per-vertex", "min-budget", "max-budget", "bin",
-                  "time-limit", "threads", "cost", "balance-cost"},
-                 {"quiet"});
-  if (!args.positional().empty()) throw InputError("train takes no positional argument: use --meshes DIR|FILES");
-  const std::string output = args.text("output", "");
-  if (output.empty()) throw InputError("train needs an output policy file: -o POLICY.json");
-  const std::string mesh_spec = args.text("meshes", "");
-  if (mesh_spec.empty()) throw InputError("train needs --meshes DIR|FILE[,FILE...]");
-  const auto algorithms = split_algorithms(args.text("algo", "q-eps-decay"));
-
   rl::TrainOptions opt;
-  opt.steps = args.integer("steps", 2000, 1, 100000000);
-  opt.runs = static_cast<int>(args.integer("runs", 1, 1, 1000));
-  opt.seed = args.unsigned_integer("seed", 1);
-  opt.batch = static_cast<int>(args.integer("batch", 4, 1, 256));
-  opt.learner.learning_rate = args.number("lr", 1e-4, 0.0, 10.0);
-  opt.learner.lambda = args.number("lambda", 0.9, 0.0, 1.0);
-  opt.learner.gamma = args.number("gamma", 0.95, 0.0, 1.0);
-  opt.learner.exploration.epsilon = args.number("epsilon", 0.5, 0.0, 1.0);
-  opt.learner.exploration.temperature = args.number("temperature", 1.0, 1e-6, 1e6);
-  opt.env.budget_per_vertex = args.number("budget-per-vertex", opt.env.budget_per_vertex, 1e-6, 1e3);
-  opt.env.min_budget = static_cast<int>(args.integer("min-budget", opt.env.min_budget, 1, 1000000));
-  opt.env.max_budget = static_cast<int>(args.integer("max-budget", opt.env.max_budget, 1, 1000000));
-  opt.env.remesh.time_limit = args.number("time-limit", 60.0, 0.0, 1e9);
+  opt.steps = 2000;
+  opt.runs = 1;
+  opt.seed = 1;
+  opt.batch = 4;
+  opt.learner.learning_rate = 1e-4;
+  opt.learner.lambda = 0.9;
+  opt.learner.gamma = 0.95;
+  opt.learner.exploration.epsilon = 0.5;
+  opt.learner.exploration.temperature = 1.0;
+  opt.env.remesh.time_limit = 60.0;
   opt.env.remesh.quiet = true;
   // One engine thread per process by default: training is many small passes,
   // and the machine is shared.
-  opt.env.remesh.threads = static_cast<int>(args.integer("threads", 1, 0, 4096));
-  const int64_t bin = args.integer("bin", 0, 0, 100000000);
+  opt.env.remesh.threads = 1;
+  rl::PatchTrainOptions popt;
+  std::string output, mesh_spec, algo = "q-eps-decay", curves_path, plot_path;
+  int64_t bin = 0;
+  bool quiet = false;
+  Arguments args("train", "Learns an operator schedule; writes the policy of the best run and its learning curves.",
+                 "--algo NAME[,NAME...]|all --meshes DIR|FILES -o POLICY.json [OPTIONS]");
+  args.text("--algo", algo, "NAME,...",
+            "the algorithms, comma-separated, or all; fixed and random give reference curves; per-patch, alone, "
+            "trains the per-patch scheduler");
+  args.text("--meshes", mesh_spec, "DIR|FILES", "a directory of meshes or comma-separated files");
+  args.text("-o,--output", output, "POLICY.json", "the policy; POLICY-ALGO.json each when several");
+  args.integer("--steps", opt.steps, 1, 100000000, "environment steps per run; per-patch: engine passes");
+  args.integer("--runs", opt.runs, 1, 1000, "runs; the best one's policy is written");
+  args.unsigned_integer("--seed", opt.seed, "the seed of the first run");
+  args.integer("--batch", opt.batch, 1, 256, "environments stepped together");
+  args.number("--lr", opt.learner.learning_rate, 0.0, 10.0, "A", "the learning rate; per-patch has its own default");
+  args.number("--lambda", opt.learner.lambda, 0.0, 1.0, "L", "the eligibility-trace decay");
+  args.number("--gamma", opt.learner.gamma, 0.0, 1.0, "G", "the discount");
+  args.number("--epsilon", opt.learner.exploration.epsilon, 0.0, 1.0, "E",
+              "the exploration rate; per-patch has its own default");
+  args.number("--temperature", opt.learner.exploration.temperature, 1e-6, 1e6, "T", "the softmax temperature");
+  args.number("--budget-per-vertex", opt.env.budget_per_vertex, 1e-6, 1e3, "B", "the pass budget per vertex");
+  args.integer("--min-budget", opt.env.min_budget, 1, 1000000, "the smallest pass budget");
+  args.integer("--max-budget", opt.env.max_budget, 1, 1000000, "the largest pass budget");
+  args.integer("--bin", bin, 0, 100000000, "steps per point of the curves; 0: a fortieth of the run");
+  args.number("--time-limit", opt.env.remesh.time_limit, 0.0, 1e9, "SEC", "seconds per episode");
+  args.integer("--threads", opt.env.remesh.threads, 0, 4096, "engine threads; 0: all cores");
+  args.number("--cost", popt.cost_per_kilodart, 0.0, 1e3, "C", "per-patch: the reward's cost per thousand darts");
+  args.number("--balance-cost", popt.balance_cost, 0.0, 1e3, "C", "per-patch: the cost of spending the vertex budget");
+  args.text("--curves", curves_path, "CSV", "the learning curves; default POLICY-curves.csv");
+  args.text("--plot", plot_path, "SVG", "their plot; default POLICY-curves.svg");
+  args.flag("--quiet", quiet, "no progress lines on stderr");
+  if (!args.parse(argc, argv)) return 0;
+  if (!args.positional().empty()) throw InputError("train takes no positional argument: use --meshes DIR|FILES");
+  if (output.empty()) throw InputError("train needs an output policy file: -o POLICY.json");
+  if (mesh_spec.empty()) throw InputError("train needs --meshes DIR|FILE[,FILE...]");
+  const auto algorithms = split_algorithms(algo);
   const std::filesystem::path stem = std::filesystem::path(output).replace_extension();
-  const std::string curves_path = args.text("curves", stem.string() + "-curves.csv");
-  const std::string plot_path = args.text("plot", stem.string() + "-curves.svg");
-  const bool quiet = args.has("quiet");
+  if (!args.given("--curves")) curves_path = stem.string() + "-curves.csv";
+  if (!args.given("--plot")) plot_path = stem.string() + "-curves.svg";
 
   auto meshes = std::make_shared<const std::vector<rl::TrainingMesh>>(rl::load_meshes(rl::mesh_files(mesh_spec)));
   if (algorithms.front() == "per-patch") {
-    rl::PatchTrainOptions popt;
     popt.steps = opt.steps;
     popt.runs = opt.runs;
     popt.seed = opt.seed;
     popt.env = opt.env;
-    popt.learning_rate = args.number("lr", popt.learning_rate, 0.0, 10.0);
-    popt.epsilon = args.number("epsilon", popt.epsilon, 0.0, 1.0);
-    popt.cost_per_kilodart = args.number("cost", popt.cost_per_kilodart, 0.0, 1e3);
-    popt.balance_cost = args.number("balance-cost", popt.balance_cost, 0.0, 1e3);
+    if (args.given("--lr")) popt.learning_rate = opt.learner.learning_rate;
+    if (args.given("--epsilon")) popt.epsilon = opt.learner.exploration.epsilon;
     return train_per_patch_command(popt, meshes, output, curves_path, plot_path,
                                    bin > 0 ? bin : std::max<int64_t>(1, opt.steps / 40), quiet);
   }
