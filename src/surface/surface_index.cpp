@@ -154,7 +154,12 @@ SurfaceIndex::SurfaceIndex(const FlatMesh& input, BoundaryLater) : embree_(new E
   }
 
   embree_->device = rtcNewDevice(nullptr);
-  if (!embree_->device) throw std::runtime_error("Embree: cannot create a device");
+  // Null when Embree could not start; out of memory is said as such (the
+  // error of a failed creation is the null device's).
+  if (!embree_->device) {
+    throw_on_error(nullptr, "creating a device");
+    throw std::runtime_error("Embree: cannot create a device");
+  }
   RTCDevice dev = embree_->device;
 
   embree_->triangles = rtcNewScene(dev);
