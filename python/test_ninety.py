@@ -98,6 +98,11 @@ def test_options_and_errors():
     raises(lambda: ninety.remesh(V, F, min_angle=-3), ninety.Error, "option min_angle")
     raises(lambda: ninety.remesh(V, F, schedule="nope"), ninety.Error, "unknown schedule 'nope'")
     raises(lambda: ninety.remesh(V, F, sliver_degrees=31), ninety.Error, "option sliver_degrees")
+    # The octahedron's normals turn by 70.5 degrees across every edge.
+    _, _, report = ninety.remesh(V, F, feature_angle=60)
+    assert report["feature_edges"] == 12 and report["feature_vertices"] == 6
+    assert ninety.remesh(V, F)[2]["feature_edges"] == 0
+    raises(lambda: ninety.remesh(V, F, feature_angle=-1), ninety.Error, "option feature_angle")
     raises(lambda: ninety.remesh(V, F, 90), TypeError)  # options are keyword-only
     raises(lambda: ninety.stats(V[:, :2], F), ninety.Error, "n x 3")
     raises(lambda: ninety.stats(V, F.astype(float)), ninety.Error, "integers")

@@ -798,3 +798,23 @@ TEST_CASE("cli: the femur remeshes to no obtuse triangles and passes check", "[c
   CHECK(after.value("non_manifold_edges", -1) == 0);
   CHECK(after.value("boundary_edges", -1) == before.value("boundary_edges", -2));
 }
+
+TEST_CASE("cli: --feature-angle keeps a cube's creases, stats and check count them", "[cli]") {
+  Sandbox box;
+  // The unit cube, two triangles a side: twelve creases of 90 degrees.
+  box.write("cube.obj",
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0 0 1\nv 1 0 1\nv 0 1 1\nv 1 1 1\n"
+            "f 1 3 4\nf 1 4 2\nf 5 6 8\nf 5 8 7\nf 1 2 6\nf 1 6 5\nf 3 7 8\nf 3 8 4\n"
+            "f 1 5 7\nf 1 7 3\nf 2 4 8\nf 2 8 6\n");
+  CHECK(stats_json(box, "cube.obj")["feature_edges"]["edges"].get<long long>() == 12);
+  REQUIRE(run(box, "remesh cube.obj -o out.obj --feature-angle 60 --report report.json --quiet").code == 0);
+  const nlohmann::json report = nlohmann::json::parse(read_bytes(box.work / "report.json"));
+  CHECK(report["feature_edges"].get<long long>() == 12);
+  CHECK(report["feature_vertices"].get<long long>() == 8);
+  const Result check = run(box, "check cube.obj out.obj --json");
+  REQUIRE(check.code == 0);
+  const nlohmann::json c = nlohmann::json::parse(check.out);
+  CHECK(c["feature_edges"].get<long long>() == 12);
+  CHECK(c["max_feature_distance"].get<double>() < 1e-12);
+  CHECK(run(box, "remesh cube.obj -o out.obj --feature-angle 181").code == 2);
+}

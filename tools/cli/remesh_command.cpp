@@ -73,6 +73,8 @@ int remesh_command(int argc, char** argv) {
   args.integer("--smoothing-sweeps", opt.smoothing_sweeps, 0, 1000, "centroid-smoothing sweeps before the first pass; 0: none, nor the clean-up");
   args.number("--sliver-degrees", opt.sliver_degrees, 0.0, 30.0, "DEG",
               "the clean-up collapses slivers next to obtuse triangles below this angle; 0: none");
+  args.number("--feature-angle", opt.feature_angle, 0.0, 180.0, "DEG",
+              "edges whose triangles' normals turn more than this are kept exactly, with their ends; 180: none");
   args.flag("--check", check, "verify the whole contract after every pass; stop with an error on a breach");
   args.flag("--strict", strict, "refuse any defect of the input instead of repairing it");
   args.flag("--quiet", opt.quiet, "no progress lines on stderr");
