@@ -41,6 +41,18 @@ FlatMesh jittered_box() {
   return box;
 }
 
+// The remeshed box with the given feature angle, its report in `report`.
+FlatMesh remeshed_box(double feature_angle, RemeshReport& report, bool& pinned_any) {
+  RemeshOptions options;
+  options.quiet = true;
+  options.feature_angle = feature_angle;
+  Remesher remesher(jittered_box(), options);
+  FixedSchedule schedule;
+  report = remesher.run(schedule);
+  pinned_any = !remesher.mesh().pinned.empty();
+  return remesher.result();
+}
+
 }  // namespace
 
 TEST_CASE("feature edges: the twelve creases of a cube at 60 degrees, none at 180 or above the turn") {
@@ -71,15 +83,12 @@ TEST_CASE("remesh with features: every input feature edge is an edge of the outp
   const auto features = feature_edges(corners, 60.0);
   REQUIRE(features.size() >= 12 * 16);  // each crease cut into 16 by the subdivision
 
-  RemeshOptions options;
-  options.quiet = true;
-  options.feature_angle = 60.0;
-  Remesher remesher(input, options);
-  FixedSchedule schedule;
-  const RemeshReport report = remesher.run(schedule);
+  RemeshReport report;
+  bool pinned_any = false;
+  const FlatMesh output = remeshed_box(60.0, report, pinned_any);
+  CHECK(pinned_any);
   CHECK(report.feature_edges == static_cast<int64_t>(features.size()));
   CHECK(report.in.obtuse > 0);
-  const FlatMesh output = remesher.result();
 
   const std::set<Segment> out_edges = edges_of(output);
   for (const auto& [a, b] : features) {
@@ -94,13 +103,10 @@ TEST_CASE("remesh with features: every input feature edge is an edge of the outp
 }
 
 TEST_CASE("remesh without features (the default): nothing pinned, no feature reported") {
-  const FlatMesh input = jittered_box();
-  RemeshOptions options;
-  options.quiet = true;
-  Remesher remesher(input, options);
-  FixedSchedule schedule;
-  const RemeshReport report = remesher.run(schedule);
+  RemeshReport report;
+  bool pinned_any = true;
+  remeshed_box(180.0, report, pinned_any);
   CHECK(report.feature_edges == 0);
   CHECK(report.feature_vertices == 0);
-  CHECK(remesher.mesh().pinned.empty());
+  CHECK_FALSE(pinned_any);
 }
