@@ -40,8 +40,8 @@ bool flip_edge(CornerMesh& mesh, int32_t c, const AngleBounds& bounds, FlipRecor
   const int32_t t1 = CornerMesh::face_of(c), t2 = CornerMesh::face_of(oc);
   const int32_t w = mesh.V[c], a = mesh.V[CornerMesh::next(c)], b = mesh.V[CornerMesh::prev(c)], d = mesh.V[oc];
   if (w == d) return false;
-  // An edge between two pinned vertices may be a seam of the repair.
-  if (mesh.is_pinned(a) && mesh.is_pinned(b)) return false;
+  // A seam of the repair or a feature edge stays.
+  if (mesh.edge_is_kept(a, b)) return false;
   if (mesh.joined(w, d)) return false;
   for (int32_t v : {a, b}) {
     const int32_t least = mesh.is_boundary_vertex(v) ? 2 : 3;

@@ -97,14 +97,14 @@ bool build_closed_void(const CornerMesh& mesh, const std::vector<int32_t>& faces
   if (faces.size() != k + 2 * out.interior.size() - 2) return false;
   for (int32_t v : out.interior)
     if (mesh.is_pinned(v)) return false;
-  // Nor may an edge inside the void join two pinned vertices: it may be a
-  // seam of the repair, which the output keeps.
+  // Nor may an edge inside the void be one the output keeps (a seam of the
+  // repair, a feature edge).
   if (!mesh.pinned.empty())
     for (int32_t t : faces)
       for (int j = 0; j < 3; ++j) {
         const int32_t o = mesh.O[3 * t + j];
-        if (o >= 0 && in_set(CornerMesh::face_of(o)) && mesh.is_pinned(mesh.V[CornerMesh::next(3 * t + j)]) &&
-            mesh.is_pinned(mesh.V[CornerMesh::prev(3 * t + j)]))
+        if (o >= 0 && in_set(CornerMesh::face_of(o)) &&
+            mesh.edge_is_kept(mesh.V[CornerMesh::next(3 * t + j)], mesh.V[CornerMesh::prev(3 * t + j)]))
           return false;
       }
 

@@ -63,18 +63,36 @@ TEST_CASE("feature edges: the twelve creases of a cube at 60 degrees, none at 18
   CHECK(feature_edges(cube, 180.0).empty());
 }
 
-TEST_CASE("feature edges: their ends are pinned, each counted once, pins made before are kept") {
-  const CornerMesh cube = CornerMesh::from_flat(test::unit_cube());
-  std::vector<uint8_t> pinned;
-  const FeatureSummary found = pin_feature_vertices(cube, 60.0, pinned);
+TEST_CASE("feature edges: their ends are pinned and the edges kept, pins made before stay") {
+  CornerMesh cube = CornerMesh::from_flat(test::unit_cube());
+  cube.pinned.assign(8, 0);
+  cube.pinned[0] = CornerMesh::kPinnedByRepair;
+  const FeatureSummary found = keep_feature_edges(cube, 60.0);
   CHECK(found.edges == 12);
   CHECK(found.vertices == 8);
-  REQUIRE(pinned.size() == 8);
-  for (uint8_t p : pinned) CHECK(p == 1);
+  REQUIRE(cube.pinned.size() == 8);
+  CHECK(cube.pinned[0] == CornerMesh::kPinnedByRepair);
+  for (int v = 1; v < 8; ++v) CHECK(cube.pinned[v] == CornerMesh::kPinnedOnFeature);
+  // Vertex = x + 2y + 4z: 0-1 is a crease, 0-3 a face diagonal.
+  CHECK(cube.edge_is_kept(0, 1));
+  CHECK(cube.edge_is_kept(1, 0));
+  CHECK_FALSE(cube.edge_is_kept(0, 3));
 
-  std::vector<uint8_t> none;
-  CHECK(pin_feature_vertices(cube, 180.0, none).edges == 0);
-  CHECK(none.empty());
+  CornerMesh plain = CornerMesh::from_flat(test::unit_cube());
+  CHECK(keep_feature_edges(plain, 180.0).edges == 0);
+  CHECK(plain.pinned.empty());
+  CHECK(plain.kept_edges.empty());
+}
+
+TEST_CASE("kept edges: between two vertices pinned by the repair every edge stays, a feature's only its own") {
+  CornerMesh cube = CornerMesh::from_flat(test::unit_cube());
+  cube.pinned.assign(8, CornerMesh::kPinnedByRepair);
+  CHECK(cube.edge_is_kept(0, 3));
+  cube.pinned[3] = CornerMesh::kPinnedOnFeature;
+  CHECK_FALSE(cube.edge_is_kept(0, 3));
+  cube.pinned[3] = 0;
+  CHECK_FALSE(cube.edge_is_kept(0, 3));
+  CHECK(cube.edge_is_kept(0, 1));
 }
 
 TEST_CASE("remesh with features: every input feature edge is an edge of the output, the lines exact") {

@@ -12,7 +12,10 @@
 
 #include "io/read_mesh.h"
 #include "kernels/operator.h"
+#include "generate/jitter.h"
+#include "generate/subdivide.h"
 #include "mesh/corner_mesh_integrity.h"
+#include "mesh/feature_edges.h"
 #include "operator_bench.h"
 #include "quality/mesh_repair.h"
 #include "quality/mesh_stats.h"
@@ -51,17 +54,21 @@ bool apply_move(int move, OperatorContext& ctx, int32_t t, RandomStream& rng) {
 
 // Runs `rounds` rounds of every move over every bad triangle, with every
 // invariant checked after every application; vertices with pinned[v] set
-// (a repaired mesh's, quality/mesh_repair.h) must stay where they are, and
-// every edge between two of them must stay.
+// (a repaired mesh's, quality/mesh_repair.h) and the ends of the feature
+// edges at `feature_angle` (mesh/feature_edges.h) must stay where they
+// are, and every edge the mesh keeps (between two vertices pinned by the
+// repair, a feature edge) must stay.
 Stats run_checked(const FlatMesh& input, int rounds, int max_attempts_per_pass, double floor = -1,
-                  const std::vector<uint8_t>& pinned = {}) {
+                  std::vector<uint8_t> pinned = {}, double feature_angle = 180.0) {
   SurfaceIndex surface(input);
   CornerMesh mesh = CornerMesh::from_flat(input);
   mesh.pinned = pinned;
+  keep_feature_edges(mesh, feature_angle);
+  pinned = mesh.pinned;
   std::vector<std::array<int32_t, 2>> pinned_edges;
   for (int32_t c = 0; c < mesh.face_slots() * 3; ++c) {
     const int32_t u = mesh.V[CornerMesh::next(c)], w = mesh.V[CornerMesh::prev(c)];
-    if (mesh.is_pinned(u) && mesh.is_pinned(w) && u < w) pinned_edges.push_back({u, w});
+    if (mesh.edge_is_kept(u, w) && u < w) pinned_edges.push_back({u, w});
   }
   BoundaryTrack track;
   track.init(mesh, surface);
@@ -210,4 +217,13 @@ TEST_CASE("property: invariants after every operator on repaired non-manifold me
   const RepairedMesh r = repair_mesh(read_mesh(beetle), beetle);
   const Stats b = run_checked(r.mesh, 1, 150, r.min_angle, r.pinned);
   CHECK(b.commits > 0);
+}
+
+TEST_CASE("property: invariants after every operator with feature edges kept", "[property][feature]") {
+  // A scan-like box: twelve creases of 90 degrees, cut into 8 edges each.
+  FlatMesh box = generate::subdivide_midpoint(test::unit_cube(), 3);
+  generate::jitter_vertices(box, 0.3, 5);
+  const Stats s = run_checked(box, 2, 1000, -1, {}, 60.0);
+  INFO(s.commits << " commits of " << s.attempts << " attempts");
+  CHECK(s.commits > 0);
 }

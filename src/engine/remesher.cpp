@@ -215,7 +215,7 @@ Remesher::Remesher(FlatMesh input, const RemeshOptions& options, const std::vect
     for (std::size_t i = 0; i < pinned.size(); ++i)
       if (pinned[i]) mesh_.pinned[static_cast<std::size_t>(input_order_.vertices[i])] = 1;
   }
-  const FeatureSummary features = pin_feature_vertices(mesh_, options_.feature_angle, mesh_.pinned);
+  const FeatureSummary features = keep_feature_edges(mesh_, options_.feature_angle);
   report_.feature_edges = features.edges;
   report_.feature_vertices = features.vertices;
   start_ = std::chrono::steady_clock::now();

@@ -187,6 +187,14 @@ bool CornerMesh::joined(int32_t u, int32_t w) const {
   return false;
 }
 
+bool CornerMesh::edge_is_kept(int32_t a, int32_t b) const {
+  if (!is_pinned(a) || !is_pinned(b)) return false;
+  if (pinned[static_cast<std::size_t>(a)] == kPinnedByRepair && pinned[static_cast<std::size_t>(b)] == kPinnedByRepair)
+    return true;
+  const uint64_t key = (uint64_t{static_cast<uint32_t>(std::min(a, b))} << 32) | static_cast<uint32_t>(std::max(a, b));
+  return std::binary_search(kept_edges.begin(), kept_edges.end(), key);
+}
+
 bool CornerMesh::is_boundary_vertex(int32_t v) const {
   const int32_t start = vertex_corner[v];
   int32_t c = start;

@@ -22,11 +22,15 @@ class CornerMesh {
   std::vector<double> x, y, z;
   std::vector<int32_t> V, O;
   std::vector<int32_t> vertex_corner;  // one incident corner per vertex, -1 when dead
-  // 1 for a vertex no edit may move or remove (a repaired non-manifold
-  // vertex or seam end, see quality/mesh_repair.h); empty when none is.
-  // Slots past its end are not pinned; a pinned vertex never dies, so its
-  // slot is never reused.
+  // Non-zero for a vertex no edit may move or remove: kPinnedByRepair (a
+  // repaired non-manifold vertex or seam end, see quality/mesh_repair.h) or
+  // kPinnedOnFeature (mesh/feature_edges.h); empty when none is. Slots past
+  // its end are not pinned; a pinned vertex never dies, so its slot is
+  // never reused.
   std::vector<uint8_t> pinned;
+  static constexpr uint8_t kPinnedByRepair = 1, kPinnedOnFeature = 2;
+  // The feature edges, as sorted keys (lower slot << 32 | higher slot).
+  std::vector<uint64_t> kept_edges;
 
   // Builds the corner table. The input must be an oriented manifold with
   // boundary (see validate_mesh); unreferenced vertices stay dead slots.
@@ -54,6 +58,9 @@ class CornerMesh {
   bool is_pinned(int32_t v) const {
     return static_cast<std::size_t>(v) < pinned.size() && pinned[static_cast<std::size_t>(v)] != 0;
   }
+  // True for an edge no edit may remove: one between two vertices pinned by
+  // the repair (it may be one of its seams) or a feature edge.
+  bool edge_is_kept(int32_t a, int32_t b) const;
   int32_t live_faces() const { return live_faces_; }
   int32_t live_vertices() const { return live_vertices_; }
 

@@ -1,5 +1,6 @@
 #include "mesh/feature_edges.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "mesh/degrees.h"
@@ -34,22 +35,28 @@ std::vector<std::pair<int32_t, int32_t>> feature_edges(const CornerMesh& mesh, d
   return edges;
 }
 
-FeatureSummary pin_feature_vertices(const CornerMesh& mesh, double feature_angle, std::vector<uint8_t>& pinned) {
+FeatureSummary keep_feature_edges(CornerMesh& mesh, double feature_angle) {
   FeatureSummary found;
   const auto edges = feature_edges(mesh, feature_angle);
   found.edges = static_cast<int64_t>(edges.size());
   if (edges.empty()) return found;
-  if (pinned.empty()) pinned.assign(static_cast<std::size_t>(mesh.vertex_slots()), 0);
-  // Marked 2 until counted, so that an end pinned before counts too.
+  if (mesh.pinned.empty()) mesh.pinned.assign(static_cast<std::size_t>(mesh.vertex_slots()), 0);
+  std::vector<int32_t> ends;
+  ends.reserve(2 * edges.size());
+  mesh.kept_edges.reserve(mesh.kept_edges.size() + edges.size());
   for (const auto& [a, b] : edges) {
-    pinned[static_cast<std::size_t>(a)] |= 2;
-    pinned[static_cast<std::size_t>(b)] |= 2;
+    ends.insert(ends.end(), {a, b});
+    mesh.kept_edges.push_back((uint64_t{static_cast<uint32_t>(std::min(a, b))} << 32) |
+                              static_cast<uint32_t>(std::max(a, b)));
   }
-  for (uint8_t& flag : pinned)
-    if (flag & 2) {
-      ++found.vertices;
-      flag = 1;
-    }
+  std::sort(mesh.kept_edges.begin(), mesh.kept_edges.end());
+  std::sort(ends.begin(), ends.end());
+  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+  found.vertices = static_cast<int64_t>(ends.size());
+  for (int32_t v : ends) {
+    uint8_t& flag = mesh.pinned[static_cast<std::size_t>(v)];
+    if (flag == 0) flag = CornerMesh::kPinnedOnFeature;
+  }
   return found;
 }
 
