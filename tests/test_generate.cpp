@@ -17,6 +17,7 @@
 #include "generate/delaunay_2d.h"
 #include "generate/implicit_shapes.h"
 #include "generate/jitter.h"
+#include "generate/machined_parts.h"
 #include "generate/marching_cubes.h"
 #include "generate/open_surfaces.h"
 #include "generate/punch_holes.h"
@@ -661,4 +662,32 @@ TEST_CASE("generate: punched holes open a closed sphere with ragged rims, the sa
   FlatMesh all = sphere;
   gen::punch_holes(all, 1, 1000000, 5);
   CHECK(all.num_faces() == 1);
+}
+
+TEST_CASE("generate: machined parts are closed outward prisms whose creases stay exact under jitter",
+          "[generate]") {
+  struct Part {
+    const char* name;
+    FlatMesh mesh;
+    double volume;
+  };
+  const double bevel = 0.2;
+  for (Part part : {Part{"bevelled box", gen::bevelled_box(bevel), 8.0 - 4 * bevel * bevel},
+                    Part{"capped cylinder", gen::capped_cylinder(48), 48 * std::sin(2 * kPi / 48)}}) {
+    INFO(part.name);
+    FlatMesh m = gen::subdivide_midpoint(part.mesh, 2);
+    require_manifold(m, true);
+    CHECK(topology(m).euler == 2);
+    CHECK(geometry(m).signed_volume == Approx(part.volume).epsilon(1e-12));
+    // Jittered within the faces: every vertex stays on the part's surface,
+    // so its volume is kept and the creases' vertices do not move.
+    const FlatMesh before = m;
+    gen::jitter_vertices(m, 0.3, 9, true);
+    std::size_t moved = 0;
+    for (std::size_t v = 0; v < m.num_vertices(); ++v)
+      moved += m.x[v] != before.x[v] || m.y[v] != before.y[v] || m.z[v] != before.z[v];
+    CHECK(moved > m.num_vertices() / 4);
+    CHECK(geometry(m).signed_volume == Approx(part.volume).epsilon(1e-12));
+    require_manifold(m, true);
+  }
 }

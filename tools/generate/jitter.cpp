@@ -26,7 +26,7 @@ double norm(V3 a) { return std::sqrt(dot(a, a)); }
 
 }  // namespace
 
-void jitter_vertices(FlatMesh& mesh, double amplitude, uint64_t seed) {
+void jitter_vertices(FlatMesh& mesh, double amplitude, uint64_t seed, bool flat_stars_only) {
   if (!(amplitude >= 0.0) || !std::isfinite(amplitude))
     throw std::invalid_argument("jitter_vertices: amplitude must be finite and >= 0");
   const std::size_t nv = mesh.num_vertices(), nf = mesh.num_faces();
@@ -97,6 +97,9 @@ void jitter_vertices(FlatMesh& mesh, double amplitude, uint64_t seed) {
     const double nlen = norm(normal);
     if (!(nlen > 0.0)) continue;
     normal = (1.0 / nlen) * normal;
+    if (flat_stars_only &&
+        !std::all_of(old_cross.begin(), old_cross.end(), [&](V3 c) { return dot(c, normal) >= (1 - 1e-12) * norm(c); }))
+      continue;
     // Orthonormal tangent basis (u, w) of the plane orthogonal to `normal`.
     const V3 helper = std::fabs(normal.x) < 0.6 ? V3{1, 0, 0} : V3{0, 1, 0};
     V3 u = cross(normal, helper);

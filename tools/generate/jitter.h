@@ -17,6 +17,10 @@ namespace ninety::generate {
 
 // amplitude >= 0, relative to the mean edge length (0.2 to 0.4 gives a good
 // mix of obtuse triangles). Same mesh and seed -> same result.
-void jitter_vertices(FlatMesh& mesh, double amplitude_relative_to_mean_edge, uint64_t seed);
+// With flat_stars_only, only vertices whose triangles all lie in one plane
+// move (within it), so a polyhedral part keeps its exact shape: its creases
+// and bevels stay where they are.
+void jitter_vertices(FlatMesh& mesh, double amplitude_relative_to_mean_edge, uint64_t seed,
+                     bool flat_stars_only = false);
 
 }  // namespace ninety::generate
