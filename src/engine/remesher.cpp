@@ -13,6 +13,7 @@
 #include "engine/spatial_order.h"
 #include "kernels/short_edge_collapse.h"
 #include "kernels/wedge_injection.h"
+#include "mesh/degrees.h"
 #include "mesh/feature_edges.h"
 #include "mesh/random_stream.h"
 #include "mesh/slot_allocator.h"
@@ -21,8 +22,6 @@
 namespace ninety {
 
 namespace {
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
-
 Vec3 corner_position(const CornerMesh& mesh, int32_t c) { return position(mesh, mesh.V[c]); }
 
 // The smallest cosine of a triangle's angles: that of its largest angle.
@@ -124,7 +123,7 @@ QualitySummary summarize(const CornerMesh& mesh, double max_angle) {
     // that may hold a new extreme: a cosine within kSlack of the extremes'
     // cosines, a slack far above the rounding of either. The atan2s were
     // most of the time of this loop, twice per run; the result is the same.
-    constexpr double kSlack = 1e-9, kDegree = 3.14159265358979323846 / 180.0;
+    constexpr double kSlack = 1e-9;
     double cos_min_angle = -1.0, cos_max_angle = 1.0;  // of part.min_angle, part.max_angle
     for (int32_t t = first; t < last; ++t) {
       if (!mesh.face_alive(t)) continue;
@@ -143,8 +142,8 @@ QualitySummary summarize(const CornerMesh& mesh, double max_angle) {
       triangle_angles(a, p, c, ang);
       part.min_angle = std::min({part.min_angle, ang[0], ang[1], ang[2]});
       part.max_angle = std::max({part.max_angle, ang[0], ang[1], ang[2]});
-      cos_min_angle = std::cos(part.min_angle * kDegree);
-      cos_max_angle = std::cos(part.max_angle * kDegree);
+      cos_min_angle = std::cos(part.min_angle * kRadiansPerDegree);
+      cos_max_angle = std::cos(part.max_angle * kRadiansPerDegree);
     }
     return part;
   });
