@@ -9,6 +9,7 @@
 #include "engine/schedule.h"
 #include "generate/jitter.h"
 #include "generate/subdivide.h"
+#include "kernels/edge_flip.h"
 #include "mesh/corner_mesh.h"
 #include "mesh/feature_edges.h"
 #include "quality/contract_check.h"
@@ -127,4 +128,35 @@ TEST_CASE("remesh without features (the default): nothing pinned, no feature rep
   CHECK(report.feature_edges == 0);
   CHECK(report.feature_vertices == 0);
   CHECK_FALSE(pinned_any);
+}
+
+TEST_CASE("flip: never joins two vertices the repair will weld, may join two feature vertices") {
+  // A rhombus cut along its long diagonal a-b, the flip to w-d fixing both
+  // triangles; two more vertices beyond a and b give those three triangles
+  // after the flip.
+  FlatMesh rhombus;
+  rhombus.add_vertex(0, 0, 0);     // a
+  rhombus.add_vertex(1, -0.6, 0);  // w
+  rhombus.add_vertex(2, 0, 0);     // b
+  rhombus.add_vertex(1, 0.6, 0);   // d
+  rhombus.add_vertex(-1, 0, 0);
+  rhombus.add_vertex(3, 0, 0);
+  rhombus.add_face(0, 1, 2);
+  rhombus.add_face(0, 2, 3);
+  rhombus.add_face(4, 1, 0);
+  rhombus.add_face(4, 0, 3);
+  rhombus.add_face(2, 1, 5);
+  rhombus.add_face(2, 5, 3);
+  AngleBounds bounds;
+  bounds.finalize();
+  const int32_t corner_at_w = 1;
+  for (uint8_t pin : {uint8_t{0}, CornerMesh::kPinnedOnFeature, CornerMesh::kPinnedByRepair}) {
+    INFO("pin kind " << int(pin));
+    CornerMesh mesh = CornerMesh::from_flat(rhombus);
+    mesh.pinned = {0, pin, 0, pin, 0, 0};
+    FlipRecord record;
+    const bool flipped = flip_edge(mesh, corner_at_w, bounds, record);
+    CHECK(flipped == (pin != CornerMesh::kPinnedByRepair));
+    CHECK(mesh.joined(1, 3) == flipped);
+  }
 }
