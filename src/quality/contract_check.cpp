@@ -13,6 +13,7 @@
 #include "mesh/degrees.h"
 #include "mesh/feature_edges.h"
 #include "quality/angles.h"
+#include "quality/edge_measures.h"
 #include "quality/mesh_repair.h"
 #include "quality/mesh_stats.h"
 #include "surface/surface_index.h"
@@ -202,6 +203,17 @@ ContractCheck check_contract(const FlatMesh& raw_input, const FlatMesh& output, 
   const auto features = feature_edges(input_corners, bounds.feature_angle);
   c.feature_edges = static_cast<int64_t>(features.size());
   c.max_feature_distance = feature_distance(input_corners, features, output_surface) / diag;
+  const EdgeMeasures edges_in = measure_interior_edges(input_corners, bounds.angle_tolerance);
+  const EdgeMeasures edges_out =
+      measure_interior_edges(CornerMesh::from_flat(repaired_output.mesh), bounds.angle_tolerance);
+  c.max_turn_in = edges_in.max_turn;
+  c.max_turn_out = edges_out.max_turn;
+  c.non_delaunay_edges = edges_out.non_delaunay_edges;
+  if (bounds.delaunay && c.non_delaunay_edges > 0) {
+    std::snprintf(line, sizeof line, "%lld interior edges are not locally Delaunay (opposite angles up to %.12g degrees)",
+                  static_cast<long long>(c.non_delaunay_edges), edges_out.max_opposite_angle_sum);
+    violate(c, line);
+  }
   c.vertex_ratio = static_cast<double>(output.num_vertices()) / static_cast<double>(raw_input.num_vertices());
   return c;
 }
@@ -218,6 +230,9 @@ nlohmann::json contract_to_json(const ContractCheck& c) {
           {"max_reverse_distance", c.max_reverse_distance},
           {"feature_edges", c.feature_edges},
           {"max_feature_distance", c.max_feature_distance},
+          {"non_delaunay_edges", c.non_delaunay_edges},
+          {"max_turn_in", c.max_turn_in},
+          {"max_turn_out", c.max_turn_out},
           {"repairs", repairs_to_json(c.repairs)},
           {"boundary_corners_missing", c.corners_missing},
           {"vertex_ratio", c.vertex_ratio}};

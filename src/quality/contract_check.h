@@ -32,6 +32,11 @@ struct ContractCheck {
   // creases were kept.
   int64_t feature_edges = 0;
   double max_feature_distance = 0;
+  // Interior edges of the output whose opposite angles sum above 180
+  // degrees (a violation with ContractBounds::delaunay), and the largest
+  // turn between neighbouring triangles' normals before and after.
+  int64_t non_delaunay_edges = 0;
+  double max_turn_in = 0, max_turn_out = 0;
   RepairCounts repairs;  // what the repair of the input did (the engine ran on its result)
   int64_t corners_missing = 0;
   double vertex_ratio = 1;  // output / input vertices
@@ -48,6 +53,7 @@ struct ContractBounds {
   // are cut by a few hundredths).
   double reverse_distance_tolerance = 0.05;
   double feature_angle = 60.0;  // degrees: the feature edges measured (mesh/feature_edges.h)
+  bool delaunay = false;        // every interior edge of the output locally Delaunay (1e-9 degrees)
 };
 
 ContractCheck check_contract(const FlatMesh& input, const FlatMesh& output, const ContractBounds& bounds = {});

@@ -23,6 +23,7 @@ int check_command(int argc, char** argv) {
                       "the smallest angle allowed; auto: the input's smallest");
   args.number("--feature-angle", bounds.feature_angle, 0.0, 180.0, "DEG",
               "the feature lines whose distance to OUT is reported: edges whose normals turn more");
+  args.flag("--delaunay", bounds.delaunay, "also require every interior edge of OUT to be locally Delaunay");
   args.flag("--json", json, "print JSON instead of text");
   if (!args.parse(argc, argv)) return 0;
   if (args.positional().size() != 2) throw InputError("check needs the input and the output mesh (ninety check IN OUT)");
@@ -38,6 +39,8 @@ int check_command(int argc, char** argv) {
     std::printf("  input to output: %.3g diagonals; feature lines (%lld edges above %g degrees): %.3g\n",
                 c.max_reverse_distance, static_cast<long long>(c.feature_edges), bounds.feature_angle,
                 c.max_feature_distance);
+    std::printf("  largest turn between neighbouring triangles: %.3f -> %.3f degrees; %lld edges not locally Delaunay\n",
+                c.max_turn_in, c.max_turn_out, static_cast<long long>(c.non_delaunay_edges));
     for (const auto& v : c.violations) std::printf("  %s\n", v.c_str());
   }
   return c.ok ? 0 : 1;
