@@ -143,7 +143,7 @@ void call_python(const py::object& callback, bool& python_error, const MakeDict&
 py::tuple remesh(const py::handle& V, const py::handle& F, double max_angle, py::object min_angle, std::uint64_t seed,
                  int max_passes, double time_limit, int threads, int darts, const std::string& schedule,
                  int relax_after, int failures_per_effort, int smoothing_sweeps, double sliver_degrees, bool strict,
-                 double feature_angle, py::object progress, py::object within_pass) {
+                 double feature_angle, double vertex_budget, py::object progress, py::object within_pass) {
   const std::vector<double> v = vertices_from(V, "V");
   const std::vector<std::int32_t> f = faces_from(F, "F");
   ninety::Options options;
@@ -163,6 +163,7 @@ py::tuple remesh(const py::handle& V, const py::handle& F, double max_angle, py:
   options.sliver_degrees = sliver_degrees;
   options.strict = strict;
   options.feature_angle = feature_angle;
+  options.vertex_budget = vertex_budget;
 
   // Python callbacks run with the GIL; a Python error or a signal ends the
   // run at the next safe point and is raised once the engine returned.
@@ -224,7 +225,7 @@ PYBIND11_MODULE(_ninety, m) {
         py::arg("time_limit") = 300.0, py::arg("threads") = 0, py::arg("darts") = 12,
         py::arg("schedule") = "hybrid", py::arg("relax_after") = 0,
         py::arg("failures_per_effort") = 2, py::arg("smoothing_sweeps") = 4, py::arg("sliver_degrees") = 3.0, py::arg("strict") = false,
-        py::arg("feature_angle") = 180.0, py::arg("progress") = py::none(), py::arg("within_pass") = py::none(),
+        py::arg("feature_angle") = 180.0, py::arg("vertex_budget") = 0.04, py::arg("progress") = py::none(), py::arg("within_pass") = py::none(),
         R"(Make a triangle mesh non-obtuse.
 
 V: (n, 3) float array of positions; F: (m, 3) integer array of 0-based vertex
@@ -247,7 +248,8 @@ the clean-up before them); sliver_degrees: that clean-up collapses the short
 edge of each triangle next to an obtuse one whose smallest angle is below this
 (0..30, 0: none); strict: refuse any defect instead of repairing it; feature_angle: an edge
 whose triangles' normals differ by more than this (0..180 degrees) is a
-feature, kept exactly with its ends (180: none);
+feature, kept exactly with its ends (180: none); vertex_budget: the vertex
+count stays within (1 +- this) times the input's (0..1);
 progress: called after every
 operator pass with a dict (operator_pass, operator, obtuse_before,
 obtuse_after, attempts, successes); within_pass: called within every pass

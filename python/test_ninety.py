@@ -103,6 +103,7 @@ def test_options_and_errors():
     assert report["feature_edges"] == 12 and report["feature_vertices"] == 6
     assert ninety.remesh(V, F)[2]["feature_edges"] == 0
     raises(lambda: ninety.remesh(V, F, feature_angle=-1), ninety.Error, "option feature_angle")
+    raises(lambda: ninety.remesh(V, F, vertex_budget=2), ninety.Error, "option vertex_budget")
     raises(lambda: ninety.remesh(V, F, 90), TypeError)  # options are keyword-only
     raises(lambda: ninety.stats(V[:, :2], F), ninety.Error, "n x 3")
     raises(lambda: ninety.stats(V, F.astype(float)), ninety.Error, "integers")

@@ -19,7 +19,8 @@ namespace {
 // temperature T instead of argmax (PatchSchedule::temperature).
 constexpr const char* kSoftmaxSuffix = "@softmax=";
 
-std::unique_ptr<Schedule> make_softmax_schedule(const std::string& spec, std::size_t at, uint64_t seed) {
+std::unique_ptr<Schedule> make_softmax_schedule(const std::string& spec, std::size_t at, uint64_t seed,
+                                                double vertex_budget) {
   const std::string path = spec.substr(0, at), value = spec.substr(at + std::string(kSoftmaxSuffix).size());
   double t = 0;
   std::size_t used = 0;
@@ -34,22 +35,24 @@ std::unique_ptr<Schedule> make_softmax_schedule(const std::string& spec, std::si
   if (policy_format(path) != patch_policy_kind().format)
     throw InputError("schedule '" + spec + "': @softmax= applies to per-patch policy files only");
   auto s = std::make_unique<PatchSchedule>(load_policy(path, patch_policy_kind()), seed,
-                                           std::filesystem::path(path).stem().string() + kSoftmaxSuffix + value);
+                                           std::filesystem::path(path).stem().string() + kSoftmaxSuffix + value,
+                                           vertex_budget);
   s->temperature = t;
   return s;
 }
 
 }  // namespace
 
-std::unique_ptr<Schedule> make_schedule(const std::string& name_or_path, uint64_t seed) {
+std::unique_ptr<Schedule> make_schedule(const std::string& name_or_path, uint64_t seed, double vertex_budget) {
   if (const std::size_t at = name_or_path.rfind(kSoftmaxSuffix); at != std::string::npos)
-    return make_softmax_schedule(name_or_path, at, seed);
+    return make_softmax_schedule(name_or_path, at, seed, vertex_budget);
   if (name_or_path == "fixed") return std::make_unique<FixedSchedule>();
   if (name_or_path == "random") return std::make_unique<RandomSchedule>(seed);
   // The built-in per-patch policy, read out as it was chosen (builtin_policy.h).
-  auto built_in = [seed] {
+  auto built_in = [seed, vertex_budget] {
     auto s = std::make_unique<PatchSchedule>(
-        policy_from_json(builtin_policy_json(), "the built-in policy", patch_policy_kind()), seed, "learned");
+        policy_from_json(builtin_policy_json(), "the built-in policy", patch_policy_kind()), seed, "learned",
+        vertex_budget);
     s->temperature = kBuiltinPolicyTemperature;
     return s;
   };
@@ -57,7 +60,7 @@ std::unique_ptr<Schedule> make_schedule(const std::string& name_or_path, uint64_
   if (name_or_path == "hybrid") return std::make_unique<HybridSchedule>(built_in, kHybridFixedRounds);
   if (name_or_path == "patch-random") {
     // The per-patch control: a uniformly random allowed operator per triangle.
-    auto s = std::make_unique<PatchSchedule>(make_patch_policy({1}, 0), seed, "patch-random");
+    auto s = std::make_unique<PatchSchedule>(make_patch_policy({1}, 0), seed, "patch-random", vertex_budget);
     s->epsilon = 1.0;
     return s;
   }
@@ -69,7 +72,7 @@ std::unique_ptr<Schedule> make_schedule(const std::string& name_or_path, uint64_
   const std::string label = std::filesystem::path(name_or_path).stem().string();
   // A per-patch policy says so in its "format" field.
   if (policy_format(name_or_path) == patch_policy_kind().format)
-    return std::make_unique<PatchSchedule>(load_policy(name_or_path, patch_policy_kind()), seed, label);
+    return std::make_unique<PatchSchedule>(load_policy(name_or_path, patch_policy_kind()), seed, label, vertex_budget);
   return std::make_unique<LearnedSchedule>(load_policy(name_or_path), seed, label);
 }
 

@@ -11,13 +11,17 @@
 #include <memory>
 #include <string>
 
+#include "engine/remesh_options.h"
 #include "engine/schedule.h"
 
 namespace ninety::rl {
 
 constexpr int kHybridFixedRounds = 1;
 
-// Throws InputError for a missing or corrupt policy file, naming it.
-std::unique_ptr<Schedule> make_schedule(const std::string& name_or_path, uint64_t seed);
+// Throws InputError for a missing or corrupt policy file, naming it. The
+// per-patch schedules see the run's vertex budget (RemeshOptions::vertex_budget)
+// as the engine applies it.
+std::unique_ptr<Schedule> make_schedule(const std::string& name_or_path, uint64_t seed,
+                                        double vertex_budget = RemeshOptions().vertex_budget);
 
 }  // namespace ninety::rl

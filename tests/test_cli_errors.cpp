@@ -817,4 +817,6 @@ TEST_CASE("cli: --feature-angle keeps a cube's creases, stats and check count th
   CHECK(c["feature_edges"].get<long long>() == 12);
   CHECK(c["max_feature_distance"].get<double>() < 1e-12);
   CHECK(run(box, "remesh cube.obj -o out.obj --feature-angle 181").code == 2);
+  CHECK(run(box, "remesh cube.obj -o out.obj --vertex-budget 1.5").code == 2);
+  CHECK(run(box, "remesh cube.obj -o out.obj --vertex-budget 0.5 --quiet").code == 0);
 }

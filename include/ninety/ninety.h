@@ -72,6 +72,10 @@ struct Options {
   // degrees, is a feature: its ends stay and the edge stays in the mesh, so
   // the creases of a machined part come out exactly. 180: no features.
   double feature_angle = 180.0;
+  // The vertex count stays within (1 +- this) times the input's, 0..1:
+  // widen it for anisotropic inputs (CAD tessellations, whose long slivers
+  // need many vertices removed or added).
+  double vertex_budget = 0.04;
   // false: meaningful defects (non-manifold vertices and edges, zero-area,
   // duplicate and flipped faces) are repaired by the documented rules
   // (README, "Real meshes") and counted in Report::repairs; true: any

@@ -108,6 +108,7 @@ RemeshOptions engine_options(const Options& o) {
   check_range("smoothing_sweeps", o.smoothing_sweeps, 0, 1000);
   check_range("sliver_degrees", o.sliver_degrees, 0.0, 30.0);
   check_range("feature_angle", o.feature_angle, 0.0, 180.0);
+  check_range("vertex_budget", o.vertex_budget, 0.0, 1.0);
   if (o.schedule != "hybrid" && o.schedule != "fixed" && o.schedule != "random" && o.schedule != "learned")
     throw Error("option schedule: unknown schedule '" + o.schedule + "' (use hybrid, fixed, random or learned)");
   RemeshOptions r;
@@ -124,6 +125,7 @@ RemeshOptions engine_options(const Options& o) {
   r.smoothing_sweeps = o.smoothing_sweeps;
   r.sliver_degrees = o.sliver_degrees;
   r.feature_angle = o.feature_angle;
+  r.vertex_budget = o.vertex_budget;
   return r;
 }
 
@@ -166,7 +168,7 @@ Report run(FlatMesh input, const Options& options, std::vector<double>& V_out,
   RemeshOptions repaired_opt = opt;
   RepairedMesh repaired = repair_mesh(std::move(input), kSource);
   if (repaired_opt.min_angle < 0 && repaired.counts.any()) repaired_opt.min_angle = repaired.min_angle;
-  const std::unique_ptr<Schedule> schedule = rl::make_schedule(options.schedule, opt.seed);
+  const std::unique_ptr<Schedule> schedule = rl::make_schedule(options.schedule, opt.seed, opt.vertex_budget);
   Remesher remesher(std::move(repaired.mesh), repaired_opt, repaired.pinned);
   if (options.on_pass)
     remesher.on_pass = [&](const PassResult& pass, const ScheduleState& state) {

@@ -73,6 +73,8 @@ int remesh_command(int argc, char** argv) {
   args.integer("--smoothing-sweeps", opt.smoothing_sweeps, 0, 1000, "centroid-smoothing sweeps before the first pass; 0: none, nor the clean-up");
   args.number("--sliver-degrees", opt.sliver_degrees, 0.0, 30.0, "DEG",
               "the clean-up collapses slivers next to obtuse triangles below this angle; 0: none");
+  args.number("--vertex-budget", opt.vertex_budget, 0.0, 1.0, "B",
+              "the vertex count stays within (1 +- B) times the input's; widen it for CAD tessellations");
   args.number("--feature-angle", opt.feature_angle, 0.0, 180.0, "DEG",
               "edges whose triangles' normals turn more than this are kept exactly, with their ends; 180: none");
   args.flag("--check", check, "verify the whole contract after every pass; stop with an error on a breach");
@@ -88,7 +90,7 @@ int remesh_command(int argc, char** argv) {
   // corrupt policy fails at once.
   std::unique_ptr<Schedule> schedule;
   try {
-    schedule = rl::make_schedule(schedule_name, opt.seed);
+    schedule = rl::make_schedule(schedule_name, opt.seed, opt.vertex_budget);
   } catch (const InputError& e) {
     throw InputError(std::string("option --schedule: ") + e.what());
   }
