@@ -45,9 +45,7 @@ bool flip_edge(CornerMesh& mesh, int32_t c, const AngleBounds& bounds, FlipRecor
   if (mesh.joined(w, d)) return false;
   // Nor may a new edge join two copies the repair will weld: another sheet
   // may hold the same edge, which would come out non-manifold.
-  if (mesh.is_pinned(w) && mesh.is_pinned(d) && mesh.pinned[static_cast<std::size_t>(w)] == CornerMesh::kPinnedByRepair &&
-      mesh.pinned[static_cast<std::size_t>(d)] == CornerMesh::kPinnedByRepair)
-    return false;
+  if (mesh.pinned_by_repair(w) && mesh.pinned_by_repair(d)) return false;
   for (int32_t v : {a, b}) {
     const int32_t least = mesh.is_boundary_vertex(v) ? 2 : 3;
     if (mesh.valence(v) - 1 < least) return false;

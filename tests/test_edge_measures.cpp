@@ -9,35 +9,13 @@
 
 using namespace ninety;
 
-namespace {
-
-// A flat rhombus of two triangles, cut along its long diagonal (opposite
-// angles 118 degrees each) or its short one.
-FlatMesh rhombus(bool long_diagonal) {
-  FlatMesh m;
-  m.add_vertex(0, 0, 0);
-  m.add_vertex(1, -0.6, 0);
-  m.add_vertex(2, 0, 0);
-  m.add_vertex(1, 0.6, 0);
-  if (long_diagonal) {
-    m.add_face(0, 1, 2);
-    m.add_face(0, 2, 3);
-  } else {
-    m.add_face(0, 1, 3);
-    m.add_face(1, 2, 3);
-  }
-  return m;
-}
-
-}  // namespace
-
 TEST_CASE("edge measures: the long diagonal of a rhombus is not Delaunay, the short one is") {
-  const EdgeMeasures bad = measure_interior_edges(CornerMesh::from_flat(rhombus(true)));
+  const EdgeMeasures bad = measure_interior_edges(CornerMesh::from_flat(test::rhombus(true)));
   CHECK(bad.interior_edges == 1);
   CHECK(bad.non_delaunay_edges == 1);
   CHECK(bad.max_opposite_angle_sum == Approx(4 * 59.03624346792648).epsilon(1e-9));
   CHECK(bad.max_turn == Approx(0.0).margin(1e-9));
-  const EdgeMeasures good = measure_interior_edges(CornerMesh::from_flat(rhombus(false)));
+  const EdgeMeasures good = measure_interior_edges(CornerMesh::from_flat(test::rhombus(false)));
   CHECK(good.non_delaunay_edges == 0);
   CHECK(good.max_opposite_angle_sum == Approx(2 * 2 * 30.96375653207352).epsilon(1e-9));
 }
@@ -52,7 +30,7 @@ TEST_CASE("edge measures: a cube's edges turn by 90 degrees, its face diagonals 
 TEST_CASE("check: --delaunay makes a non-Delaunay edge a violation; the turns are reported") {
   ContractBounds bounds;
   bounds.max_angle = 179;
-  const FlatMesh input = rhombus(true);
+  const FlatMesh input = test::rhombus(true);
   ContractCheck c = check_contract(input, input, bounds);
   CHECK(c.ok);
   CHECK(c.non_delaunay_edges == 1);

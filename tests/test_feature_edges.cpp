@@ -134,15 +134,9 @@ TEST_CASE("flip: never joins two vertices the repair will weld, may join two fea
   // A rhombus cut along its long diagonal a-b, the flip to w-d fixing both
   // triangles; two more vertices beyond a and b give those three triangles
   // after the flip.
-  FlatMesh rhombus;
-  rhombus.add_vertex(0, 0, 0);     // a
-  rhombus.add_vertex(1, -0.6, 0);  // w
-  rhombus.add_vertex(2, 0, 0);     // b
-  rhombus.add_vertex(1, 0.6, 0);   // d
+  FlatMesh rhombus = test::rhombus(true);  // a, w, b, d
   rhombus.add_vertex(-1, 0, 0);
   rhombus.add_vertex(3, 0, 0);
-  rhombus.add_face(0, 1, 2);
-  rhombus.add_face(0, 2, 3);
   rhombus.add_face(4, 1, 0);
   rhombus.add_face(4, 0, 3);
   rhombus.add_face(2, 1, 5);

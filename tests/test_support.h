@@ -47,6 +47,24 @@ inline FlatMesh unit_cube() {
   return m;
 }
 
+// A flat rhombus (0,0) (1,-0.6) (2,0) (1,0.6) of two triangles, cut along
+// its long diagonal (opposite angles 118 degrees each) or its short one.
+inline FlatMesh rhombus(bool long_diagonal) {
+  FlatMesh m;
+  m.add_vertex(0, 0, 0);
+  m.add_vertex(1, -0.6, 0);
+  m.add_vertex(2, 0, 0);
+  m.add_vertex(1, 0.6, 0);
+  if (long_diagonal) {
+    m.add_face(0, 1, 2);
+    m.add_face(0, 2, 3);
+  } else {
+    m.add_face(0, 1, 3);
+    m.add_face(1, 2, 3);
+  }
+  return m;
+}
+
 // The project's bundled meshes (always there) and the shared data set (only
 // beside a developer's checkout; tests that need it skip without it).
 inline std::string bundled(const std::string& name) { return std::string(NINETY_SOURCE_DIR) + "/data/" + name; }

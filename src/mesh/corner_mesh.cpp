@@ -189,10 +189,8 @@ bool CornerMesh::joined(int32_t u, int32_t w) const {
 
 bool CornerMesh::edge_is_kept(int32_t a, int32_t b) const {
   if (!is_pinned(a) || !is_pinned(b)) return false;
-  if (pinned[static_cast<std::size_t>(a)] == kPinnedByRepair && pinned[static_cast<std::size_t>(b)] == kPinnedByRepair)
-    return true;
-  const uint64_t key = (uint64_t{static_cast<uint32_t>(std::min(a, b))} << 32) | static_cast<uint32_t>(std::max(a, b));
-  return std::binary_search(kept_edges.begin(), kept_edges.end(), key);
+  if (pinned_by_repair(a) && pinned_by_repair(b)) return true;
+  return std::binary_search(kept_edges.begin(), kept_edges.end(), edge_key(a, b));
 }
 
 bool CornerMesh::is_boundary_vertex(int32_t v) const {

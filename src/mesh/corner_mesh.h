@@ -58,6 +58,11 @@ class CornerMesh {
   bool is_pinned(int32_t v) const {
     return static_cast<std::size_t>(v) < pinned.size() && pinned[static_cast<std::size_t>(v)] != 0;
   }
+  bool pinned_by_repair(int32_t v) const { return is_pinned(v) && pinned[static_cast<std::size_t>(v)] == kPinnedByRepair; }
+  // The key of edge (a, b) in kept_edges: lower slot << 32 | higher slot.
+  static uint64_t edge_key(int32_t a, int32_t b) {
+    return (uint64_t{static_cast<uint32_t>(a < b ? a : b)} << 32) | static_cast<uint32_t>(a < b ? b : a);
+  }
   // True for an edge no edit may remove: one between two vertices pinned by
   // the repair (it may be one of its seams) or a feature edge.
   bool edge_is_kept(int32_t a, int32_t b) const;
@@ -118,5 +123,10 @@ class CornerMesh {
 
 // Vertex v's position.
 inline Vec3 position(const CornerMesh& mesh, int32_t v) { return {mesh.x[v], mesh.y[v], mesh.z[v]}; }
+// Triangle t's normal scaled by twice its area (not normalized).
+inline Vec3 area_normal(const CornerMesh& mesh, int32_t t) {
+  const Vec3 a = position(mesh, mesh.V[3 * t]);
+  return cross(position(mesh, mesh.V[3 * t + 1]) - a, position(mesh, mesh.V[3 * t + 2]) - a);
+}
 
 }  // namespace ninety

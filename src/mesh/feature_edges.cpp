@@ -7,15 +7,6 @@
 #include "mesh/vec3.h"
 
 namespace ninety {
-namespace {
-
-Vec3 area_normal(const CornerMesh& m, int32_t t) {
-  const int32_t a = m.V[3 * t], b = m.V[3 * t + 1], c = m.V[3 * t + 2];
-  const Vec3 pa{m.x[a], m.y[a], m.z[a]}, pb{m.x[b], m.y[b], m.z[b]}, pc{m.x[c], m.y[c], m.z[c]};
-  return cross(pb - pa, pc - pa);
-}
-
-}  // namespace
 
 std::vector<std::pair<int32_t, int32_t>> feature_edges(const CornerMesh& mesh, double feature_angle) {
   std::vector<std::pair<int32_t, int32_t>> edges;
@@ -46,8 +37,7 @@ FeatureSummary keep_feature_edges(CornerMesh& mesh, double feature_angle) {
   mesh.kept_edges.reserve(mesh.kept_edges.size() + edges.size());
   for (const auto& [a, b] : edges) {
     ends.insert(ends.end(), {a, b});
-    mesh.kept_edges.push_back((uint64_t{static_cast<uint32_t>(std::min(a, b))} << 32) |
-                              static_cast<uint32_t>(std::max(a, b)));
+    mesh.kept_edges.push_back(CornerMesh::edge_key(a, b));
   }
   std::sort(mesh.kept_edges.begin(), mesh.kept_edges.end());
   std::sort(ends.begin(), ends.end());

@@ -17,10 +17,7 @@ EdgeMeasures measure_interior_edges(const CornerMesh& mesh, double tolerance) {
     triangle_angles(position(mesh, mesh.V[3 * t]), position(mesh, mesh.V[3 * t + 1]), position(mesh, mesh.V[3 * t + 2]), a);
     return a[c % 3];
   };
-  auto normal_of = [&](int32_t t) {
-    const Vec3 p = position(mesh, mesh.V[3 * t]);
-    return normalized(cross(position(mesh, mesh.V[3 * t + 1]) - p, position(mesh, mesh.V[3 * t + 2]) - p));
-  };
+  auto normal_of = [&](int32_t t) { return normalized(area_normal(mesh, t)); };
   for (int32_t c = 0; c < static_cast<int32_t>(mesh.V.size()); ++c) {
     const int32_t o = mesh.O[c];
     if (o < c || mesh.V[c] < 0) continue;  // each interior edge once
